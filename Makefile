@@ -85,6 +85,9 @@ include verification/module.mk
 -include reference_fe/module.mk
 -include remodel/module.mk
 -include examples/calculix/module.mk
+-include verification/python/module.mk
+-include verification/fuzz/module.mk
+-include examples/fenicsx/module.mk
 
 lib: $(LIBCART)
 programs: $(PROGRAMS)

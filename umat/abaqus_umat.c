@@ -26,10 +26,16 @@ static void banner(void)
 
 void cart_umat_announce(void) { pthread_once(&banner_once, banner); }
 
+/* Abaqus' own stop routine (Fortran SUBROUTINE XIT): inside Abaqus a user subroutine must
+ * end the job through it so that the .msg/.dat files are closed properly.  Weak: where the
+ * host provides none, the address is null and we fall back to exit(3). */
+extern void xit_(void) __attribute__((weak));
+
 void cart_umat_fatal(const char *msg)
 {
     fprintf(stderr, "cartumat: fatal: %s\n", msg);
     fflush(stderr);
+    if (xit_) xit_();
     exit(3);
 }
 

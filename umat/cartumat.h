@@ -237,6 +237,52 @@ int cart_params_to_props(const cart_params *p, double props[21], char *err, size
  * reported as "file:line: key: message". */
 int cart_params_from_ini(cart_params *p, const char *path, char *err, size_t errlen);
 
+/* The thermal PROPS of umatht_ (6 values: perm_model, k0R [mm^4/(N s)], M, kappa, depth_k,
+ * z_tol (< 1) or z_order (>= 1)); CART_E_PARAM if p cannot be expressed there (e_Rhom other
+ * than its default: UMATHT has no slot for it). */
+int cart_params_to_tprops(const cart_params *p, double tprops[6], char *err, size_t errlen);
+/* PROPS (21) and thermal PROPS (6) from section `section` of an INI file that may hold other
+ * sections (a material file or a scene).  `defaults` (may be NULL) holds "key = value" lines
+ * applied only for keys the section does not set: a host's own defaults, e.g. "depth_axis = 3".
+ * Unknown keys of the section are errors "file:line: key: message". */
+int cart_props_from_ini(const char *path, const char *section, const char *defaults,
+                        double props[21], double tprops[6], char *err, size_t errlen);
+
+/* ------------------------------------------------------------------ batch entries
+ * N material points in one call, for hosts that evaluate a whole mesh at once (FEniCSx
+ * through ctypes).  Implemented in umat/batch.c.  Thread-safe, no global state; nthreads > 1
+ * splits the points over that many POSIX threads (results do not depend on it).
+ *
+ * cart_umat_batch runs every point through umat_ itself, as a host would call it: CMNAME
+ * chooses the convention ("CART" Abaqus Cauchy + Jaumann; "CART_TL" PK2 + dS/dE; "CART_NL"),
+ * NTENS 6 or 4, PROPS as umat_ takes them (21), COORDS per point.  Unlike umat_, invalid
+ * PROPS / NTENS / NSTATV return CART_E_PARAM with the message instead of stopping the process.
+ *   F       n x 9, row-major per point: F[9 p + 3 i + j] = F_ij (DFGRD1)
+ *   coords  n x 3, reference coordinates (mm), for the depth xi
+ *   statev  n x nstatv, caller-owned and kept between calls (zeros before the first call;
+ *           nstatv >= 23 for the UMATHT hand-over); NULL: fresh zeros at every call
+ *   stress  n x ntens (MPa), STRESS out; at a failed point left as passed in
+ *   ddsdde  n x ntens x ntens (MPa), DDSDDE in Fortran order per point:
+ *           ddsdde[p ntens^2 + I + ntens J] = d stress_I / d strain_J (engineering shear)
+ *   sse     n or NULL: strain energy per reference volume (MPa)
+ *   pnewdt  n or NULL: PNEWDT per point (1 = accepted, < 1 = inadmissible)
+ * Returns CART_OK, CART_E_PARAM, or the status of the first inadmissible point (CART_E_DETF,
+ * CART_E_COMPACTION, CART_E_RANGE) with *bad = its index (-1 when none) and err naming the
+ * point, its J and the reason; the other points are still evaluated. */
+int cart_umat_batch(int n, const char *cmname, int ntens, const double *props, int nprops,
+                    const double *F, const double *coords, double *statev, int nstatv,
+                    double *stress, double *ddsdde, double *sse, double *pnewdt, int nthreads,
+                    int *bad, char *err, size_t errlen);
+/* The permeability hook at N points: the plan of each point from the solid PROPS (21:
+ * composition, b, K, depth) and the thermal PROPS (6) at the depth of its coords, then
+ * cart_permeability.  Outputs (each n x 6 or n x 36, any may be NULL): k, K (mm^4/(N s)),
+ * dK_dC and D (want_tangent; conventions of cart_perm_result), k0 and J (n).  Same return
+ * and *bad / err contract as cart_umat_batch; outputs of a failed point are zeros. */
+int cart_perm_batch(int n, const double *props, int nprops, const double *tprops, int ntprops,
+                    const double *F, const double *coords, int want_tangent, double *k,
+                    double *K, double *dK_dC, double *D, double *k0, double *J, int nthreads,
+                    int *bad, char *err, size_t errlen);
+
 /* ------------------------------------------------------------------ Abaqus entry points
  * Fortran ABI: every argument by pointer, hidden trailing length of CMNAME. */
 void umat_(double *stress, double *statev, double *ddsdde, double *sse, double *spd,

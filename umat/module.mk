@@ -1,8 +1,18 @@
-# umat/: the material library libcartumat.a (one public header: umat/cartumat.h)
+# umat/: the material library (one public header: umat/cartumat.h).
+#
+#   $(LIBCART_PUB)  build/<variant>/libcartumat.a   what a host links: one relocatable object
+#                   whose only global names are umat_, umatht_ and cart_* (the rest localised,
+#                   so a host's own mat3_det or ini_read can never collide with ours)
+#   $(LIBCART_SO)   build/<variant>/libcartumat.so  the same objects (-fPIC), same surface,
+#                   for hosts that load the library at run time (umat/python through ctypes)
+#   $(LIBCART)      build/<variant>/libcartumat_dev.a  every object unlocalised: the project's
+#                   own programs and the white-box tests, which reach internal helpers
 UMAT_SRC := $(wildcard umat/*.c)
 UMAT_SRC := $(filter-out umat/gen_gauss.c,$(UMAT_SRC))
 UMAT_OBJ := $(patsubst %.c,$(OBJ)/%.o,$(UMAT_SRC)) $(OBJ)/gen/gauss_table.o
-LIBCART  := $(OBJ)/libcartumat.a
+LIBCART     := $(OBJ)/libcartumat_dev.a
+LIBCART_PUB := $(OBJ)/libcartumat.a
+LIBCART_SO  := $(OBJ)/libcartumat.so
 
 $(GEN)/gauss_table.c: umat/gen_gauss.c
 	@mkdir -p $(GEN) $(BUILD)/tools
@@ -10,9 +20,34 @@ $(GEN)/gauss_table.c: umat/gen_gauss.c
 	$(BUILD)/tools/gen_gauss > $@.tmp && mv $@.tmp $@
 
 $(OBJ)/gen/gauss_table.o: CFLAGS += -Iumat
+# position-independent, so that the shared library is made of the very same objects
+$(UMAT_OBJ): CFLAGS += -fPIC
 
 $(UMAT_OBJ): | $(GEN)/gauss_table.c
 
 $(LIBCART): $(UMAT_OBJ)
 	@mkdir -p $(dir $@)
 	rm -f $@ && ar rcs $@ $^
+
+# The public surface: every global of umat/ that is not umat_, umatht_ or cart_* is made local
+# in one relocatable object (ld -r; objcopy --keep-global-symbols).
+$(OBJ)/umat/cartumat_pub.o: $(UMAT_OBJ)
+	ld -r -o $@.all.o $^
+	nm -g --defined-only $@.all.o | awk '{print $$3}' | grep -E '^(umat_|umatht_|cart_)' > $@.keep
+	objcopy --keep-global-symbols=$@.keep $@.all.o $@
+	rm -f $@.all.o
+
+$(LIBCART_PUB): $(OBJ)/umat/cartumat_pub.o
+	rm -f $@ && ar rcs $@ $^
+
+$(LIBCART_SO): $(UMAT_OBJ) umat/exports.map
+	$(CC) -shared $(LDFLAGS) -Wl,--version-script=umat/exports.map -Wl,-soname,libcartumat.so \
+	    $(UMAT_OBJ) -o $@ -lm -lpthread
+
+lib: $(LIBCART_PUB) $(LIBCART_SO)
+
+# the symbol test: libcartumat.a and libcartumat.so export only the public surface
+TEST_BINS += $(BIN)/test_symbols
+$(BIN)/test_symbols: verification/test_symbols.sh $(LIBCART_PUB) $(LIBCART_SO)
+	@mkdir -p $(dir $@)
+	sed -e 's|@LIBA@|$(LIBCART_PUB)|' -e 's|@LIBSO@|$(LIBCART_SO)|' -e 's|@LDFLAGS@|$(LDFLAGS)|' $< > $@ && chmod +x $@
