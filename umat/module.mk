@@ -51,3 +51,21 @@ TEST_BINS += $(BIN)/test_symbols
 $(BIN)/test_symbols: verification/test_symbols.sh $(LIBCART_PUB) $(LIBCART_SO)
 	@mkdir -p $(dir $@)
 	sed -e 's|@LIBA@|$(LIBCART_PUB)|' -e 's|@LIBSO@|$(LIBCART_SO)|' -e 's|@LDFLAGS@|$(LDFLAGS)|' $< > $@ && chmod +x $@
+
+# The amalgamation (SQLite-style): the whole library as one C file for hosts that take a single
+# user-subroutine source (Abaqus user=FILE).  Compiled alone it exports the names of cartumat.h
+# only; with -DCART_PRIVATE= (empty) its internals are global, which the project uses to run the
+# test suite against it too ($(LIBCART_AMALG)).
+AMALG         := $(BUILD)/amalgamation/cartumat.c
+LIBCART_AMALG := $(OBJ)/libcartumat_amalg.a
+.PHONY: amalgamation
+amalgamation: $(AMALG)
+$(AMALG): umat/amalgamate.py $(filter-out umat/gen_gauss.c,$(wildcard umat/*.c)) $(wildcard umat/*.h) $(GEN)/gauss_table.c
+	@mkdir -p $(dir $@)
+	$(PYTHON) umat/amalgamate.py $@ $(GEN)/gauss_table.c
+	cp umat/cartumat.h $(dir $@)cartumat.h
+$(OBJ)/amalgamation/cartumat.o: $(AMALG)
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) -DCART_PRIVATE= -c $< -o $@
+$(LIBCART_AMALG): $(OBJ)/amalgamation/cartumat.o
+	rm -f $@ && ar rcs $@ $^

@@ -46,3 +46,19 @@ VERIFY_TARGETS += verify-sphere
 .PHONY: verify-sphere
 verify-sphere: $(BIN)/bench_sphere
 	$(BIN)/bench_sphere --calibrate
+
+# The same C tests linked against the amalgamation (umat/amalgamate.py) instead of the objects,
+# and test_amalgamation: it compiles alone with `cc -c -std=c11` and exports cartumat.h's names.
+AMALG_TEST_BINS := $(addprefix $(BIN)/amalg/,$(VER_TESTS))
+TEST_BINS += $(AMALG_TEST_BINS) $(BIN)/test_amalgamation
+$(BIN)/amalg/test_%: $(OBJ)/verification/test_%.o $(LIBCART_AMALG)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $^ -o $@ $(LDLIBS)
+$(BIN)/test_amalgamation: verification/test_amalgamation.sh $(AMALG) $(LIBCART_PUB)
+	@mkdir -p $(dir $@)
+	sed -e 's|@AMALG@|$(AMALG)|' -e 's|@LIBA@|$(LIBCART_PUB)|' $< > $@ && chmod +x $@
+# test_bad_input runs matpoint from its own directory: the amalgamation's matpoint
+$(BIN)/amalg/matpoint: $(OBJ)/verification/matpoint.o $(LIBCART_AMALG)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $^ -o $@ $(LDLIBS)
+$(BIN)/amalg/test_bad_input: | $(BIN)/amalg/matpoint
