@@ -85,9 +85,13 @@ include verification/module.mk
 -include reference_fe/module.mk
 -include remodel/module.mk
 -include examples/calculix/module.mk
+-include verification/hosts/calculix/module.mk
 -include verification/python/module.mk
 -include verification/fuzz/module.mk
 -include examples/fenicsx/module.mk
+
+# (after every fragment: the list of programs is complete only here)
+$(BIN)/amalg/.programs: $(PROGRAMS)
 
 lib: $(LIBCART)
 programs: $(PROGRAMS)

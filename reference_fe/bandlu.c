@@ -45,7 +45,7 @@ static int setup(SUNLinearSolver S, SUNMatrix A)
     return (int)b->last_flag;
 }
 
-static int solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector rhs, realtype tol)
+static int solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector rhs, sunrealtype tol)
 {
     (void)tol;
     bandlu *b = BL(S);
@@ -150,7 +150,7 @@ static int t_setup(SUNLinearSolver S, SUNMatrix A)
     return rc;
 }
 
-static int t_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype tol)
+static int t_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, sunrealtype tol)
 {
     double t0 = fe_now();
     int rc = SUNLinSolSolve(TM(S)->inner, A, x, b, tol);

@@ -6,6 +6,7 @@
 #ifndef FE_BANDLU_H
 #define FE_BANDLU_H
 #include "stats.h"
+#include "sun_compat.h"
 #include <sundials/sundials_linearsolver.h>
 #include <sundials/sundials_matrix.h>
 

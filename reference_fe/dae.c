@@ -3,12 +3,13 @@
  * y = (u, p), id = 1 for displacements (they appear differentiated, through dJ/dt) and 0 for
  * pressures (algebraic).  IDACalcIC is not used: on a u-p system its IDA_YA_YDP_INIT fails or
  * returns inconsistent velocities, and IDA_Y_INIT jumps to the drained state (measured, see
- * shared/research/anchors.md 6).  Instead y'(0) comes from the undrained rate problem
+ * reference_fe/README.md, "Initial conditions").  Instead y'(0) comes from the undrained rate problem
  * (fe_rates), at t = 0 and again after every kink of the platen history, where IDA is stopped
  * (IDASetStopTime) and re-initialised. */
 #include "bandlu.h"
 #include "run.h"
 #include "sparse.h"
+#include "sun_compat.h"
 #include <ida/ida.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
@@ -100,14 +101,14 @@ done:
 }
 
 /* ------------------------------------------------------------------ IDA callbacks */
-static int resfn(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *ud)
+static int resfn(sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *ud)
 {
     fe_model *m = ((dae_ctx *)ud)->m;
     return fe_eval(m, t, N_VGetArrayPointer(yy), N_VGetArrayPointer(yp), 0.0, FE_RES,
                    N_VGetArrayPointer(rr), NULL, NULL, NULL) ? 1 : 0;
 }
 
-static int jacfn(realtype t, realtype cj, N_Vector yy, N_Vector yp, N_Vector rr, SUNMatrix J,
+static int jacfn(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector yp, N_Vector rr, SUNMatrix J,
                  void *ud, N_Vector t1, N_Vector t2, N_Vector t3)
 {
     (void)rr; (void)t1; (void)t2; (void)t3;
@@ -121,7 +122,7 @@ static int jacfn(realtype t, realtype cj, N_Vector yy, N_Vector yp, N_Vector rr,
         /* the pattern is fixed: write it (SUNMatZero would clear it too), zero the values */
         for (int j = 0; j <= c->csc.n; j++) SM_INDEXPTRS_S(J)[j] = c->csc.colptr[j];
         for (int k = 0; k < c->csc.nnz; k++) SM_INDEXVALS_S(J)[k] = c->csc.rowind[k];
-        memset(SM_DATA_S(J), 0, (size_t)c->csc.nnz * sizeof(realtype));
+        memset(SM_DATA_S(J), 0, (size_t)c->csc.nnz * sizeof(sunrealtype));
         A = (fe_matrix){1, SM_DATA_S(J), 0, 0, c->csc.emap};
 #else
         return -1;
@@ -132,7 +133,7 @@ static int jacfn(realtype t, realtype cj, N_Vector yy, N_Vector yp, N_Vector rr,
 }
 
 /* IDA's own messages go to the run summary instead of stderr noise */
-static void ehfn(int code, const char *module, const char *function, char *msg, void *ud)
+static void ehfn(int code, const char *module, const char *function, const char *msg, void *ud)
 {
     fe_run *r = ud;
     if (code < 0)
@@ -219,12 +220,13 @@ int fe_dae_run(fe_model *m, fe_output *o, fe_run *r)
     SUNMatrix A = NULL;
     SUNLinearSolver LS = NULL;
     void *mem = NULL;
+    sunc_err_handler eh;   /* lives as long as mem */
     char err[400];
     dae_ctx dc;
     memset(&dc, 0, sizeof dc);
     dc.m = m;
     r->stop[0] = 0;
-    if (SUNContext_Create(NULL, &ctx)) {
+    if (SUNContext_Create(SUN_COMM_NULL, &ctx)) {
         snprintf(r->stop, sizeof r->stop, "SUNContext_Create failed");
         goto done;
     }
@@ -274,7 +276,9 @@ int fe_dae_run(fe_model *m, fe_output *o, fe_run *r)
         goto done;
     }
     CHECK_IDA(IDAInit(mem, resfn, t, y, yp));
-    CHECK_IDA(IDASetErrHandlerFn(mem, ehfn, r));
+    eh.fn = ehfn;
+    eh.user_data = r;
+    CHECK_IDA(sunc_ida_set_err_handler(mem, ctx, &eh));
     CHECK_IDA(IDASVtolerances(mem, sc->rtol, atol));
     CHECK_IDA(IDASetUserData(mem, &dc));
     CHECK_IDA(IDASetId(mem, id));

@@ -1,4 +1,4 @@
-/* model.h: the semi-discrete u-p model of MODEL.md 5 on a mesh: integration points (with the
+/* model.h: the semi-discrete u-p model of umat/MODEL.md 5 on a mesh: integration points (with the
  * material state a host keeps: STATEV, DFGRD0, the last stress), the element kernel and the
  * global evaluation of residual, Jacobian and reaction.
  *

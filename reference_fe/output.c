@@ -102,6 +102,9 @@ int fe_out_open(fe_output *o, fe_model *m, const char *dir, int quiet, char *err
             "engineering strain of the zones on the axis, deep xi 0-0.5, middle 0.5-0.9, "
             "superficial 0.9-1 (negative = compression)\n",
             CART_VERSION, sc->path, Zp, sc->probe_xi, sc->probe_R);
+    char eff[600];
+    fe_scene_effects(sc, eff, sizeof eff);
+    fprintf(o->csv, "# simulated: %s\n", eff);
     fprintf(o->csv, "time_s,platen_mm,force_N,pressure_MPa,flux_axial_mm_s,flux_radial_mm_s,"
                     "strain_deep_mm_per_mm,strain_middle_mm_per_mm,strain_superficial_mm_per_mm,"
                     "step,h_s\n");

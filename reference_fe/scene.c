@@ -73,9 +73,17 @@ static int positive(ini_doc *doc, const char *sec, const char *key, double v, ch
                     size_t errlen)
 {
     if (v > 0.0 && isfinite(v)) return 0;
-    ini_kv *kv = ini_find(doc, sec, key);
-    if (kv) ini_error(doc, kv, err, errlen, "must be a positive number, got %g", v);
-    else snprintf(err, errlen, "%s: [%s] %s must be positive (got %g)", doc->path, sec, key, v);
+    ini_error_key(doc, sec, key, err, errlen, "must be a positive number, got %g", v);
+    return -1;
+}
+
+/* lo <= v <= hi, else "file:line: key: ..." */
+static int within(ini_doc *doc, const char *sec, const char *key, double v, double lo, double hi,
+                  const char *what, char *err, size_t errlen)
+{
+    if (v >= lo && v <= hi) return 0;
+    ini_error_key(doc, sec, key, err, errlen, "%g is outside [%g, %g]%s%s", v, lo, hi,
+                  what ? ": " : "", what ? what : "");
     return -1;
 }
 
@@ -116,9 +124,18 @@ static int effect_overrides(fe_scene *s, ini_doc *doc, char *err, size_t errlen)
             return -1;
         }
     }
+    static const char *const secs[] = {"material", "effects", NULL};
+    if (cart_params_check_ini(p, doc, secs, err, errlen)) return -1;
+    /* the solid reaches the material through umat_, i.e. as the 21 PROPS: what does not fit
+     * there (a b(xi) table other than the thesis shape) is an input error here, not a stop
+     * at model set-up */
+    double props[21];
     char msg[400];
-    if (cart_params_check(p, msg, sizeof msg)) {
-        snprintf(err, errlen, "%s: [material] with [effects]: %s", doc->path, msg);
+    if (cart_params_to_props(p, props, msg, sizeof msg)) {
+        cart_params_error_at(doc, secs, "b_table depth_b sphere_tol", msg, err, errlen);
+        size_t n = strlen(err);
+        snprintf(err + n, errlen > n ? errlen - n : 0, " (reference_fe passes the material to "
+                 "umat_ as PROPS)");
         return -1;
     }
     return 0;
@@ -136,6 +153,9 @@ static int parse(fe_scene *s, ini_doc *doc, char *err, size_t errlen)
     TRY(ini_double(doc, "geometry", "height", &s->height, err, errlen));
     TRY(positive(doc, "geometry", "radius", s->radius, err, errlen));
     TRY(positive(doc, "geometry", "height", s->height, err, errlen));
+    /* mm; the height is also the material's thickness unless [material] sets one */
+    TRY(within(doc, "geometry", "radius", s->radius, 1e-9, 1e9, "mm", err, errlen));
+    TRY(within(doc, "geometry", "height", s->height, 1e-9, 1e9, "mm", err, errlen));
     /* mesh */
     TRY(ini_int(doc, "mesh", "nr", &s->nr, err, errlen));
     TRY(ini_int(doc, "mesh", "nz", &s->nz, err, errlen));
@@ -144,23 +164,23 @@ static int parse(fe_scene *s, ini_doc *doc, char *err, size_t errlen)
     TRY(ini_double(doc, "mesh", "grade_r", &s->grade_r, err, errlen));
     TRY(ini_double(doc, "mesh", "grade_z", &s->grade_z, err, errlen));
     if (s->nr < 1 || s->nr > 2000 || s->nz < 1 || s->nz > 2000) {
-        ini_kv *kv = ini_find(doc, "mesh", s->nr < 1 || s->nr > 2000 ? "nr" : "nz");
-        ini_error(doc, kv, err, errlen, "element count must be in [1, 2000]");
+        ini_error_key(doc, "mesh", s->nr < 1 || s->nr > 2000 ? "nr" : "nz", err, errlen,
+                      "element count must be in [1, 2000]");
         return -1;
     }
-    TRY(positive(doc, "mesh", "grade_r", s->grade_r, err, errlen));
-    TRY(positive(doc, "mesh", "grade_z", s->grade_z, err, errlen));
+    TRY(within(doc, "mesh", "grade_r", s->grade_r, 1e-4, 1e4, "element size ratio", err, errlen));
+    TRY(within(doc, "mesh", "grade_z", s->grade_z, 1e-4, 1e4, "element size ratio", err, errlen));
     /* material: the depth axis of the axisymmetric scene is Z (coordinate 2) */
     if (!ini_has_section(doc, "material")) {
-        snprintf(err, errlen, "%s: no [material] section", doc->path);
+        ini_error_key(doc, "material", NULL, err, errlen, "no [material] section in the scene");
         return -1;
     }
     if (cart_params_from_ini_doc(&s->mat, doc, "material", err, errlen)) return -1;
     if (!ini_find(doc, "material", "depth_axis")) s->mat.depth_axis = 2;
     if (!ini_find(doc, "material", "thickness")) s->mat.thickness = s->height;
     if (s->mat.depth_axis != 2) {
-        ini_error(doc, ini_find(doc, "material", "depth_axis"), err, errlen,
-                  "must be 2 in an axisymmetric scene (Z is coordinate 2)");
+        ini_error_key(doc, "material", "depth_axis", err, errlen,
+                      "must be 2 in an axisymmetric scene (Z is coordinate 2)");
         return -1;
     }
     /* boundary */
@@ -191,8 +211,8 @@ static int parse(fe_scene *s, ini_doc *doc, char *err, size_t errlen)
     int np = 0;
     TRY(rc = pairs(doc, "loading", "platen", s->load_t, s->load_u, FE_LOAD_MAX, &np, err, errlen));
     if (rc == 1 && has_ramp) {
-        ini_error(doc, ini_find(doc, "loading", "platen"), err, errlen,
-                  "give either platen = t:u ... or strain/t_ramp/t_end, not both");
+        ini_error_key(doc, "loading", "platen", err, errlen,
+                      "give either platen = t:u ... or strain/t_ramp/t_end, not both");
         return -1;
     }
     if (rc == 1) {
@@ -214,12 +234,13 @@ static int parse(fe_scene *s, ini_doc *doc, char *err, size_t errlen)
         TRY(ini_double(doc, "loading", "t_end", &t_end, err, errlen));
         TRY(positive(doc, "loading", "t_ramp", t_ramp, err, errlen));
         if (!(strain > -1.0 && strain < 0.95)) {
-            ini_error(doc, ini_find(doc, "loading", "strain"), err, errlen,
-                      "compressive strain must be in ]-1, 0.95[, got %g", strain);
+            ini_error_key(doc, "loading", "strain", err, errlen,
+                          "compressive strain must be in ]-1, 0.95[, got %g", strain);
             return -1;
         }
         if (!(t_end >= t_ramp)) {
-            ini_error(doc, ini_find(doc, "loading", "t_end"), err, errlen, "must be >= t_ramp = %g s", t_ramp);
+            ini_error_key(doc, "loading", ini_find(doc, "loading", "t_end") ? "t_end" : "t_ramp",
+                          err, errlen, "t_end = %g s must be >= t_ramp = %g s", t_end, t_ramp);
             return -1;
         }
         s->load_t[0] = 0.0;
@@ -254,12 +275,14 @@ static int parse(fe_scene *s, ini_doc *doc, char *err, size_t errlen)
     TRY(positive(doc, "solver", "atol_u", s->atol_u, err, errlen));
     TRY(positive(doc, "solver", "atol_p", s->atol_p, err, errlen));
     TRY(positive(doc, "solver", "newton_tol", s->newton_tol, err, errlen));
-    if (s->max_steps < 1 || s->drained_steps < 1 || s->newton_max < 1 || s->ida_maxcor < 1 || s->threads < 0 ||
-        s->threads > 64 || s->h_init < 0 || s->h_max < 0) {
-        snprintf(err, errlen, "%s: [solver]: max_steps, drained_steps, newton_max must be >= 1, "
-                 "threads in [0, 64] (0 = all cores), h_init, h_max >= 0", doc->path);
-        return -1;
-    }
+    TRY(within(doc, "solver", "max_steps", s->max_steps, 1, 2e9, NULL, err, errlen));
+    TRY(within(doc, "solver", "drained_steps", s->drained_steps, 1, 1e6, NULL, err, errlen));
+    TRY(within(doc, "solver", "newton_max", s->newton_max, 1, 1e6, NULL, err, errlen));
+    TRY(within(doc, "solver", "ida_maxcor", s->ida_maxcor, 1, 100, NULL, err, errlen));
+    TRY(within(doc, "solver", "threads", s->threads, 0, 64, "0 = all cores", err, errlen));
+    TRY(within(doc, "solver", "h_init", s->h_init, 0, HUGE_VAL, "s, 0 = IDA's choice", err, errlen));
+    TRY(within(doc, "solver", "h_max", s->h_max, 0, HUGE_VAL, "s, 0 = no limit", err, errlen));
+    TRY(within(doc, "solver", "rtol", s->rtol, 1e-14, 0.5, NULL, err, errlen));
     /* outputs */
     TRY(ini_string(doc, "outputs", "dir", s->out_dir, sizeof s->out_dir, err, errlen));
     TRY(rc = ini_double_list(doc, "outputs", "vtk_times", s->vtk_times, FE_VTK_MAX, &s->nvtk, err,
@@ -268,12 +291,16 @@ static int parse(fe_scene *s, ini_doc *doc, char *err, size_t errlen)
     TRY(ini_double(doc, "outputs", "probe_R", &s->probe_R, err, errlen));
     TRY(ini_bool(doc, "outputs", "progress", &s->progress, err, errlen));
     TRY(ini_int(doc, "outputs", "csv_every", &s->csv_every, err, errlen));
-    if (s->probe_R < 0.0) s->probe_R = 0.05 * s->radius;
-    if (!(s->probe_xi >= 0 && s->probe_xi <= 1) || !(s->probe_R <= s->radius) || s->csv_every < 1) {
-        snprintf(err, errlen, "%s: [outputs]: probe_xi must be in [0, 1], probe_R in [0, radius], "
-                 "csv_every >= 1", doc->path);
-        return -1;
-    }
+    if (!ini_find(doc, "outputs", "probe_R")) s->probe_R = 0.05 * s->radius;
+    TRY(within(doc, "outputs", "probe_xi", s->probe_xi, 0, 1, "depth", err, errlen));
+    TRY(within(doc, "outputs", "probe_R", s->probe_R, 0, s->radius, "mm, [0, radius]", err, errlen));
+    TRY(within(doc, "outputs", "csv_every", s->csv_every, 1, 2e9, NULL, err, errlen));
+    for (int k = 0; k < s->nvtk; k++)
+        if (!(s->vtk_times[k] >= 0.0) || (k && !(s->vtk_times[k] > s->vtk_times[k - 1]))) {
+            ini_error_key(doc, "outputs", "vtk_times", err, errlen,
+                          "times must be >= 0 s and increase (value %d = %g)", k + 1, s->vtk_times[k]);
+            return -1;
+        }
     static const char *const secs[] = {"geometry", "mesh", "material", "boundary", "loading",
                                        "effects", "solver", "outputs", NULL};
     if (ini_check_unused(doc, secs, err, errlen)) return -1;
@@ -290,6 +317,7 @@ static int read_doc(fe_scene *s, ini_doc *doc, const char *const *sets, int nset
         const char *dot = strchr(sets[i], '.'), *eq = strchr(sets[i], '=');
         if (!dot || !eq || dot > eq || dot - sets[i] >= 64 || eq - dot - 1 >= 64 || eq == dot + 1) {
             snprintf(err, errlen, "--set '%s': expected section.key=value", sets[i]);
+            ini_sanitize(err);
             ini_free(doc);
             return -1;
         }
@@ -303,6 +331,7 @@ static int read_doc(fe_scene *s, ini_doc *doc, const char *const *sets, int nset
     }
     int rc = parse(s, doc, err, errlen);
     ini_free(doc);
+    if (rc) ini_sanitize(err);   /* printable characters only, whatever the input held */
     return rc;
 }
 
@@ -345,6 +374,29 @@ double fe_load_u(const fe_scene *s, int seg, double t)
     return s->load_u[seg] + fe_load_v(s, seg) * (t - s->load_t[seg]);
 }
 
+/* The fibre axis in the scene's words.  The material's K is read in the Abaqus order of an
+ * axisymmetric element (1 = r, 2 = z, 3 = hoop), so K = 0 0 1 is the hoop direction, not the
+ * cylinder axis: say which one the run uses. */
+static void fibre_axis(const cart_params *p, char *buf, size_t len)
+{
+    static const char *const name[3] = {"radial (r)", "axial (z, the cylinder axis)", "hoop"};
+    const double *K = p->K;
+    int nz = 0, which = -1;
+    for (int i = 0; i < 3; i++)
+        if (K[i] != 0.0) {
+            nz++;
+            which = i;
+        }
+    if (nz == 0)
+        snprintf(buf, len, "fibre axis K: axial (z; K = 0 0 0 is the depth axis)");
+    else if (nz == 1)
+        snprintf(buf, len, "fibre axis K: %s (K = %g %g %g in the order r, z, hoop%s)", name[which],
+                 K[0], K[1], K[2], which == 2 ? "; the cylinder axis is K = 0 1 0" : "");
+    else
+        snprintf(buf, len, "fibre axis K: oblique, K = %g %g %g in the order r, z, hoop", K[0],
+                 K[1], K[2]);
+}
+
 void fe_scene_effects(const fe_scene *s, char *buf, size_t len)
 {
     static const char *const fib[] = {"off", "isotropic part only", "full (tension-only ensemble)"};
@@ -358,4 +410,10 @@ void fe_scene_effects(const fe_scene *s, char *buf, size_t len)
              fib[p->fibres], p->penalty ? "on" : "off", p->depth_comp ? "on" : "off",
              p->depth_b ? "on" : "off", s->fluid ? perm[p->perm_model] : "not used (fluid off)",
              s->fluid && p->depth_k ? " with depth k0R(xi)" : "");
+    int oriented = p->fibres == CART_FIBRES_FULL || (s->fluid && p->perm_model == CART_PERM_FIBRE);
+    size_t n = strlen(buf);
+    if (oriented && n + 2 < len) {
+        snprintf(buf + n, len - n, "; ");
+        fibre_axis(p, buf + n + 2, len - n - 2);
+    }
 }

@@ -2,7 +2,7 @@
  * UMAT for a CAX element with NLGEOM: NTENS = 4 (NDI = 3, NSHR = 1, order r, z, hoop, rz),
  * DFGRD0/DFGRD1 column-major in (r, z, theta), COORDS = reference coordinates, one STATEV array
  * per point, CMNAME "CART", PNEWDT < 1 = "cut the increment".  DDSDDE is the Jaumann-rate
- * tangent C^MJ (MODEL.md 3); the spatial elasticity c is recovered by subtracting its stress
+ * tangent C^MJ (umat/MODEL.md 3); the spatial elasticity c is recovered by subtracting its stress
  * terms, c_ijkl = C^MJ_ijkl - (d_ik s_jl + d_il s_jk + d_jk s_il + d_jl s_ik) / 2. */
 #include "model.h"
 #include <string.h>

@@ -127,7 +127,7 @@ static void band_lu(void)
 {
     int n = 40, ml = 3, mu = 5, ld = 2 * ml + mu + 1;
     SUNContext ctx;
-    if (SUNContext_Create(NULL, &ctx)) {
+    if (SUNContext_Create(SUN_COMM_NULL, &ctx)) {
         CHECK(0, "SUNContext_Create");
         return;
     }

@@ -6,12 +6,13 @@
  *   F_D = D' - Int Gamma omega'^2 dV (omega' from the law)              differential
  * D is the energy dissipated so far (N per unit length); it is integrated with the same
  * error control as the rest, so the balance Pi(t) + D(t) = Pi(0) checks the solution.
- * The initial state is made consistent here (research/anchors.md 6: never rely on IDACalcIC
- * for such systems): K(0) from the constraint at omega0, omega'(0) from the law, and K'(0)
+ * The initial state is made consistent here (never rely on IDACalcIC for such systems:
+ * reference_fe/README.md, "Initial conditions"): K(0) from the constraint at omega0, omega'(0) from the law, and K'(0)
  * from differentiating the constraint.  The Jacobian is analytic (an arrowhead: node j
  * couples only to itself and to K).
  */
 #include "remodel.h"
+#include "sun_compat.h"
 #include <ida/ida.h>
 #include <math.h>
 #include <nvector/nvector_serial.h>
@@ -27,7 +28,7 @@ typedef struct {
 
 static double inv_gamma(const rm_scene *sc) { return sc->remodel ? 1.0 / sc->Gamma : 0.0; }
 
-static int resfn(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *ud)
+static int resfn(sunrealtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *ud)
 {
     (void)t;
     const rm_model *m = ((dae_data *)ud)->m;
@@ -49,7 +50,7 @@ static int resfn(realtype t, N_Vector yy, N_Vector yp, N_Vector rr, void *ud)
     return 0;
 }
 
-static int jacfn(realtype t, realtype cj, N_Vector yy, N_Vector yp, N_Vector rr, SUNMatrix J,
+static int jacfn(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector yp, N_Vector rr, SUNMatrix J,
                  void *ud, N_Vector t1, N_Vector t2, N_Vector t3)
 {
     (void)t, (void)yp, (void)rr, (void)t1, (void)t2, (void)t3;
@@ -78,7 +79,7 @@ static int jacfn(realtype t, realtype cj, N_Vector yy, N_Vector yp, N_Vector rr,
 }
 
 /* g = K_max - K: the hoop stretch at R0 reaches max_hoop_stretch */
-static int rootfn(realtype t, N_Vector yy, N_Vector yp, realtype *g, void *ud)
+static int rootfn(sunrealtype t, N_Vector yy, N_Vector yp, sunrealtype *g, void *ud)
 {
     (void)t, (void)yp;
     const rm_model *m = ((dae_data *)ud)->m;
@@ -132,7 +133,7 @@ int rm_run(const rm_model *m, const double *tout, int nout, rm_output_fn fn, voi
     rm_energy e0;
     rm_energies(m, K, om, &e0);
 
-    if (SUNContext_Create(NULL, &sctx)) {
+    if (SUNContext_Create(SUN_COMM_NULL, &sctx)) {
         snprintf(err, errlen, "SUNContext_Create failed");
         return RM_E_SOLVER;
     }
@@ -259,7 +260,7 @@ done:
 int rm_dae_residual(const rm_model *m, const double *y, const double *yp, double *r)
 {
     SUNContext sctx;
-    if (SUNContext_Create(NULL, &sctx)) return -1;
+    if (SUNContext_Create(SUN_COMM_NULL, &sctx)) return -1;
     int N = m->nN + 2, rc;
     N_Vector vy = N_VNew_Serial(N, sctx), vp = N_VNew_Serial(N, sctx), vr = N_VNew_Serial(N, sctx);
     memcpy(N_VGetArrayPointer(vy), y, N * sizeof *y);
@@ -277,7 +278,7 @@ int rm_dae_residual(const rm_model *m, const double *y, const double *yp, double
 int rm_dae_jacobian(const rm_model *m, double cj, const double *y, double *Jd)
 {
     SUNContext sctx;
-    if (SUNContext_Create(NULL, &sctx)) return -1;
+    if (SUNContext_Create(SUN_COMM_NULL, &sctx)) return -1;
     int N = m->nN + 2, rc;
     N_Vector vy = N_VNew_Serial(N, sctx);
     SUNMatrix J = SUNDenseMatrix(N, N, sctx);

@@ -1,6 +1,6 @@
 /* fibre_alpha.c: the orientation density in co-latitude and its moments.
  *
- * MODEL.md 6 (8.26): psi(a; omega) = e(a) / Int e(a) sin a da db over a in [0, pi/2],
+ * umat/MODEL.md 6 (8.26): psi(a; omega) = e(a) / Int e(a) sin a da db over a in [0, pi/2],
  * b in [0, 2 pi) (the half sphere stands for the whole one since M ~ -M), with
  *   density = gaussian (default):  e(a) = exp(-(a - omega)^2 / (2 s^2)), omega any real;
  *   density = mirrored:            e(a) = sum over the images c = +-omega + k pi of

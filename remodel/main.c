@@ -21,7 +21,7 @@ static void usage(FILE *f)
     fprintf(f,
             "usage: remodel SCENE.ini [--out DIR] [--set section.key=value]... [--no-plot] [--quiet]\n"
             "\n"
-            "Fibre remodelling in an inflated thick-walled tube (thesis chapter 8, MODEL.md 6):\n"
+            "Fibre remodelling in an inflated thick-walled tube (thesis chapter 8, umat/MODEL.md 6):\n"
             "the mean fibre angle omega(R, t) at radial Gauss nodes and K(t) of r = sqrt(R^2 + K)\n"
             "as one DAE, integrated with SUNDIALS IDA.\n"
             "\n"

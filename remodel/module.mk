@@ -1,4 +1,4 @@
-# remodel/: the fibre-remodelling benchmark of thesis chapter 8 (MODEL.md 6).
+# remodel/: the fibre-remodelling benchmark of thesis chapter 8 (umat/MODEL.md 6).
 #   build/bin/remodel         the program (scene -> CSV + PNG)
 #   build/bin/test_remodel    its tests (make test)
 #   build/bin/remodel_study   convergence studies (make verify) and accuracy vs time (make bench)
@@ -8,7 +8,7 @@ RM_OBJ     := $(addprefix $(OBJ)/remodel/,$(addsuffix .o,$(RM_CORE)))
 RM_SUNLIBS := $(SUNLIB)/libsundials_ida.a $(SUNLIB)/libsundials_sunlinsoldense.a \
               $(SUNLIB)/libsundials_sunmatrixdense.a $(SUNLIB)/libsundials_nvecserial.a
 
-$(OBJ)/remodel/%.o: CFLAGS += $(SUNINC) -Iremodel -Iverification -DRM_SRCDIR='"$(CURDIR)"' -DRM_PYTHON='"$(PYTHON)"'
+$(OBJ)/remodel/%.o: CFLAGS += $(SUNINC) -Iremodel -Ireference_fe -Iverification -DRM_SRCDIR='"$(CURDIR)"' -DRM_PYTHON='"$(PYTHON)"'
 
 PROGRAMS   += $(BIN)/remodel $(BIN)/remodel_study
 TEST_BINS  += $(BIN)/test_remodel

@@ -1,4 +1,4 @@
-/* remodel.h: the fibre-remodelling benchmark of thesis chapter 8 (MODEL.md section 6).
+/* remodel.h: the fibre-remodelling benchmark of thesis chapter 8 (umat/MODEL.md section 6).
  *
  * A thick-walled incompressible tube, plane strain, inflated by an inner pressure lambda0,
  * r(R, t) = sqrt(R^2 + K(t)).  Per unit reference volume
@@ -42,7 +42,7 @@ typedef struct rm_scene {
     double phi0R, phi1R;           /* volume fractions, - */
     double c0, c1, c2;             /* MPa */
     double s;                      /* spread of the Gaussian in co-latitude, rad */
-    int density;                   /* RM_DENS_GAUSS (MODEL.md) or RM_DENS_MIRRORED */
+    int density;                   /* RM_DENS_GAUSS (umat/MODEL.md 6) or RM_DENS_MIRRORED */
     /* [load] */
     double lambda0;                /* inner pressure, MPa */
     /* [remodelling] */

@@ -1,7 +1,7 @@
 /* tube.c: the tube as a whole at one instant: the pressure constraint that fixes K, the
  * radial stress profile, the energies, and the closed-form neo-Hookean tube.
  *
- * Equilibrium (MODEL.md 6): d sigma_rr/dr + (sigma_rr - sigma_tt)/r = 0 with
+ * Equilibrium (umat/MODEL.md 6): d sigma_rr/dr + (sigma_rr - sigma_tt)/r = 0 with
  * sigma_rr(r0) = -lambda0, sigma_rr(r1) = 0.  With r dr = R dR (incompressibility) and
  * sigma^d_tt - sigma^d_rr = lam dW/dlam,
  *     (sigma^d_tt - sigma^d_rr) dr / r = (dW/dlam) dR / r,

@@ -1,5 +1,5 @@
 /* abaqus_umat.c: the Abaqus UMAT entry point (Fortran ABI).  Host convention from CMNAME:
- *   default    Abaqus NLGEOM: STRESS Cauchy, DDSDDE the Jaumann-rate tangent (MODEL.md 3);
+ *   default    Abaqus NLGEOM: STRESS Cauchy, DDSDDE the Jaumann-rate tangent (umat/MODEL.md 3);
  *   CART_TL... CalculiX "ABAQUS" materials: STRESS PK2, DDSDDE dS/dE (total Lagrangian);
  *   CART_NL... CalculiX "ABAQUSNL": STRESS R^T sigma R, DDSDDE the rotated Truesdell tangent
  *              of Kirchhoff stress U(x)U(x)U(x)U : CC.
@@ -77,12 +77,17 @@ int cart_umat_point(const double *props, int nprops, double *statev, int nstatv,
         out[CART_SV_PHISHOM] = p.phi0R + p.phi1R;
         for (int k = CART_SV_J; k < CART_NSTATV_MAX && k < nstatv; k++) statev[k] = out[k];
     } else {
-        /* a finite fallback tangent: the reference-state one */
+        /* a finite fallback tangent: the reference-state one; where even that is not finite
+         * (parameters at the edge of the double range), zero: always defined */
         double I[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
         cart_result r0;
-        cart_point(&plan, I, frame, CART_WANT_ALL, &r0);
-        memcpy(res->tangent, r0.tangent, sizeof r0.tangent);
-        memcpy(res->ddsdde, r0.ddsdde, sizeof r0.ddsdde);
+        if (cart_point(&plan, I, frame, CART_WANT_ALL, &r0) == CART_OK) {
+            memcpy(res->tangent, r0.tangent, sizeof r0.tangent);
+            memcpy(res->ddsdde, r0.ddsdde, sizeof r0.ddsdde);
+        } else {
+            memset(res->tangent, 0, sizeof res->tangent);
+            memset(res->ddsdde, 0, sizeof res->ddsdde);
+        }
     }
     return rc;
 }
@@ -119,13 +124,7 @@ void cart_umat_pack(int ntens, const double *v6, const double *m36, double *stre
     }
 }
 
-void umat_(double *stress, double *statev, double *ddsdde, double *sse, double *spd,
-           double *scd, double *rpl, double *ddsddt, double *drplde, double *drpldt,
-           double *stran, double *dstran, double *time, double *dtime, double *temp,
-           double *dtemp, double *predef, double *dpred, char *cmname, int *ndi, int *nshr,
-           int *ntens, int *nstatv, double *props, int *nprops, double *coords, double *drot,
-           double *pnewdt, double *celent, double *dfgrd0, double *dfgrd1, int *noel,
-           int *npt, int *layer, int *kspt, int *kstep, int *kinc, size_t cmname_len)
+void umat_(CART_UMAT_ARGS)
 {
     (void)spd; (void)scd; (void)rpl; (void)ddsddt; (void)drplde; (void)drpldt; (void)stran;
     (void)dstran; (void)time; (void)dtime; (void)temp; (void)dtemp; (void)predef; (void)dpred;

@@ -1,7 +1,7 @@
 /* cartumat.h: the one public header of libcartumat.
  *
  * Large-deformation fibre-reinforced biphasic cartilage of Federico & Grillo (2012), as
- * written in shared/spec/MODEL.md (section numbers below point there).
+ * written in umat/MODEL.md (section numbers below point there).
  *
  * Units everywhere: mm, N, MPa (= N/mm^2), s; permeability mm^4/(N s).
  * Tensors: a deformation gradient is row-major, F[3*i+j] = F_ij.  Symmetric second-order
@@ -10,7 +10,7 @@
  * J <-> (kl), without Voigt factors (the column of an engineering shear strain).
  *
  * Life cycle (SUNDIALS style: explicit objects, every call returns a status):
- *   cart_params p;  cart_params_default(&p);      -- thesis defaults (MODEL.md 2, 4)
+ *   cart_params p;  cart_params_default(&p);      -- thesis defaults (umat/MODEL.md 2, 4)
  *   ... change fields, or cart_params_from_ini() / cart_params_from_props() ...
  *   cart_params_check(&p, err, sizeof err);        -- one message naming the bad value
  *   cart_plan plan; cart_plan_init(&plan, &p, xi, err, sizeof err);   -- once per point
@@ -34,7 +34,7 @@ enum cart_status {
     CART_OK = 0,
     CART_E_PARAM = 1,       /* invalid parameter: message says which and its value */
     CART_E_DETF = 2,        /* det F <= 0 (or not finite): inadmissible deformation */
-    CART_E_COMPACTION = 3,  /* J <= phi_sR: beyond the compaction limit (MODEL.md 1) */
+    CART_E_COMPACTION = 3,  /* J <= phi_sR: beyond the compaction limit (umat/MODEL.md 1) */
     CART_E_RANGE = 4        /* deformation so large that the energy would overflow */
 };
 const char *cart_status_name(int status);
@@ -46,7 +46,7 @@ enum cart_fibres {
     CART_FIBRES_FULL = 2    /* V_1i + the tension-only ensemble V_1a */
 };
 
-/* Sphere rules for the tension-only fibre integral (MODEL.md 2).  See umat/README.md for
+/* Sphere rules for the tension-only fibre integral (umat/MODEL.md 2).  See umat/README.md for
  * the measured error-versus-time table of each. */
 enum cart_sphere {
     CART_SPHERE_DESIGN = 1,   /* equal-weight point set, point-wise tension switch (baseline) */
@@ -62,7 +62,7 @@ enum cart_perm_model {
 #define CART_BTAB_MAX 8
 
 /* ------------------------------------------------------------------ parameters
- * Field names are MODEL.md's symbols.  cart_params_default() gives the thesis values;
+ * Field names are umat/MODEL.md's symbols.  cart_params_default() gives the thesis values;
  * the authoritative list with units, defaults and admissible ranges is
  * cart_param_table() (also printed by `matpoint --params` and in umat/README.md). */
 typedef struct cart_params {
@@ -86,7 +86,7 @@ typedef struct cart_params {
     double K[3];      /* -     axis of transverse isotropy (normalised on use) */
     int nb;           /* number of points of the b(xi) table (depth_b = 1) */
     double b_xi[CART_BTAB_MAX], b_val[CART_BTAB_MAX];
-    /* depth from coordinates (MODEL.md 1): xi = (X_axis - z_bone) / thickness */
+    /* depth from coordinates (umat/MODEL.md 1): xi = (X_axis - z_bone) / thickness */
     int depth_axis;   /* 1, 2 or 3: the coordinate that measures depth */
     double z_bone;    /* mm    coordinate of the cartilage-bone interface */
     double thickness; /* mm    cartilage thickness */
@@ -100,7 +100,7 @@ typedef struct cart_params {
     int sphere;       /* enum cart_sphere */
     double sphere_tol;/* -     target relative error; picks the order from b */
     int sphere_order; /* 0 = from sphere_tol; else points per piece (meridian) or N (design) */
-    /* permeability (MODEL.md 4) */
+    /* permeability (umat/MODEL.md 4) */
     int perm_model;   /* enum cart_perm_model */
     double k0R;       /* mm^4/(N s) reference permeability k_0R,hom */
     double perm_M;    /* -     Holmes-Mow M (7.25) */
@@ -121,7 +121,7 @@ int cart_params_check(const cart_params *p, char *err, size_t errlen);
 /* One row of the parameter table: drives INI parsing, PROPS unpacking, validation and
  * the documentation. */
 typedef struct cart_param_info {
-    const char *key;      /* INI key = MODEL.md symbol */
+    const char *key;      /* INI key = umat/MODEL.md symbol */
     const char *unit;
     const char *doc;
     int props;            /* 1-based PROPS index, 0 if not in PROPS */
@@ -184,7 +184,7 @@ typedef struct cart_result {
     double W;             /* MPa  strain energy per unit reference volume, W(I) = 0 */
     double stress[6];     /* MPa  sigma (spatial), S (material) or R^T sigma R (rotated) */
     double tangent[36];   /* MPa  c (spatial), CC (material), U^4:CC (rotated) */
-    double ddsdde[36];    /* MPa  spatial frame only: Abaqus Jaumann tangent (MODEL.md 3) */
+    double ddsdde[36];    /* MPa  spatial frame only: Abaqus Jaumann tangent (umat/MODEL.md 3) */
     /* diagnostics */
     double J;             /* -    det F */
     double I4min, I4max;  /* -    range of I4 = M.CM over all directions (eigenvalues of C) */
@@ -195,11 +195,11 @@ typedef struct cart_result {
 
 int cart_point(const cart_plan *plan, const double F[9], int frame, int want, cart_result *res);
 
-/* Abaqus NLGEOM tangent from Cauchy stress and spatial elasticity (MODEL.md 3). */
+/* Abaqus NLGEOM tangent from Cauchy stress and spatial elasticity (umat/MODEL.md 3). */
 void cart_ddsdde_jaumann(const double sigma[6], const double c[36], double ddsdde[36]);
 
 /* ------------------------------------------------------------------ permeability hook
- * MODEL.md 4.  Outputs the spatial permeability k, the material permeability
+ * umat/MODEL.md 4.  Outputs the spatial permeability k, the material permeability
  * K = J F^-1 k F^-T (which depends on C only) and its tangent dK/dC: the fourth-order
  * tensor dK_AB/dC_CD, symmetrised in (AB) and in (CD), as a 6x6 Voigt matrix without factors
  * (not major-symmetric), so that a change dC gives dK_I = sum_J dK_dC[6I+J] w_J dC_J with
@@ -284,22 +284,39 @@ int cart_perm_batch(int n, const double *props, int nprops, const double *tprops
                     int *bad, char *err, size_t errlen);
 
 /* ------------------------------------------------------------------ Abaqus entry points
- * Fortran ABI: every argument by pointer, hidden trailing length of CMNAME. */
-void umat_(double *stress, double *statev, double *ddsdde, double *sse, double *spd,
-           double *scd, double *rpl, double *ddsddt, double *drplde, double *drpldt,
-           double *stran, double *dstran, double *time, double *dtime, double *temp,
-           double *dtemp, double *predef, double *dpred, char *cmname, int *ndi, int *nshr,
-           int *ntens, int *nstatv, double *props, int *nprops, double *coords, double *drot,
-           double *pnewdt, double *celent, double *dfgrd0, double *dfgrd1, int *noel,
-           int *npt, int *layer, int *kspt, int *kstep, int *kinc, size_t cmname_len);
+ * Fortran ABI: every argument by pointer, hidden trailing length of CMNAME.
+ * The argument lists are written out once, here: CART_UMAT_ARGS / CART_UMATHT_ARGS declare a
+ * function of the same type (a wrapper: `void my_umat_(CART_UMAT_ARGS) { ... }`, parameters
+ * named as below), CART_UMAT_ARGNAMES / CART_UMATHT_ARGNAMES forward a call with them
+ * (`umat_(CART_UMAT_ARGNAMES);`). */
+#define CART_UMAT_ARGS                                                                       \
+    double *stress, double *statev, double *ddsdde, double *sse, double *spd, double *scd,  \
+        double *rpl, double *ddsddt, double *drplde, double *drpldt, double *stran,         \
+        double *dstran, double *time, double *dtime, double *temp, double *dtemp,           \
+        double *predef, double *dpred, char *cmname, int *ndi, int *nshr, int *ntens,       \
+        int *nstatv, double *props, int *nprops, double *coords, double *drot,              \
+        double *pnewdt, double *celent, double *dfgrd0, double *dfgrd1, int *noel,          \
+        int *npt, int *layer, int *kspt, int *kstep, int *kinc, size_t cmname_len
+#define CART_UMAT_ARGNAMES                                                                   \
+    stress, statev, ddsdde, sse, spd, scd, rpl, ddsddt, drplde, drpldt, stran, dstran, time, \
+        dtime, temp, dtemp, predef, dpred, cmname, ndi, nshr, ntens, nstatv, props, nprops, \
+        coords, drot, pnewdt, celent, dfgrd0, dfgrd1, noel, npt, layer, kspt, kstep, kinc,  \
+        cmname_len
+void umat_(CART_UMAT_ARGS);
 
 /* The permeability as an Abaqus UMATHT (pore pressure through the heat-transfer analogy);
  * conventions, thermal PROPS and the STATEV hand-over from umat_: umat/umatht.c, README. */
-void umatht_(double *u, double *dudt, double *dudg, double *flux, double *dfdt, double *dfdg,
-             double *statev, double *temp, double *dtemp, double *dtemdx, double *time,
-             double *dtime, double *predef, double *dpred, char *cmname, int *ntgrd, int *nstatv,
-             double *props, int *nprops, double *coords, double *pnewdt, int *noel, int *npt,
-             int *layer, int *kspt, int *kstep, int *kinc, size_t cmname_len);
+#define CART_UMATHT_ARGS                                                                     \
+    double *u, double *dudt, double *dudg, double *flux, double *dfdt, double *dfdg,         \
+        double *statev, double *temp, double *dtemp, double *dtemdx, double *time,          \
+        double *dtime, double *predef, double *dpred, char *cmname, int *ntgrd,             \
+        int *nstatv, double *props, int *nprops, double *coords, double *pnewdt, int *noel, \
+        int *npt, int *layer, int *kspt, int *kstep, int *kinc, size_t cmname_len
+#define CART_UMATHT_ARGNAMES                                                                 \
+    u, dudt, dudg, flux, dfdt, dfdg, statev, temp, dtemp, dtemdx, time, dtime, predef, dpred, \
+        cmname, ntgrd, nstatv, props, nprops, coords, pnewdt, noel, npt, layer, kspt, kstep, \
+        kinc, cmname_len
+void umatht_(CART_UMATHT_ARGS);
 
 #ifdef __cplusplus
 }

@@ -1,5 +1,5 @@
 /* density.h: the orientation density rho(Theta) of (7.44), transversely isotropic about K,
- * normalised over the unit sphere, in the numerically stable forms of MODEL.md 2:
+ * normalised over the unit sphere, in the numerically stable forms of umat/MODEL.md 2:
  *   a = 2b > 0: rho = sqrt(a) exp(-a sin^2 Theta) / (4 pi D(sqrt a))   (D: Dawson)
  *   a = 2b < 0: rho = sqrt(c) exp(-c cos^2 Theta) / (2 pi^(3/2) erf(sqrt c)),  c = -a
  *   b = 0     : rho = 1 / (4 pi)

@@ -65,6 +65,8 @@ static inline double fm_poly13(const double *c, double s)
 static const double fm_dawson_taylor[16] = {1, -0.66666666666666663, 0.26666666666666666, -0.076190476190476197, 0.016931216931216932, -0.0030784030784030783, 0.00047360047360047358, -6.3146729813396479e-05, 7.4290270368701745e-06, -7.8200284598633412e-07, 7.4476461522508012e-08, -6.4762140454354792e-09, 5.1809712363483829e-10, -3.8377564713691727e-11, 2.6467286009442573e-12, -1.7075668393188757e-13};
 static inline double fm_dawson(double y)
 {
+    /* D is odd; a NaN stays NaN (and never reaches the table index below) */
+    if (!(y >= 0.0)) return y < 0.0 ? -fm_dawson(-y) : y;
     if (y < 0.5) {
         double t = y * y, p = fm_dawson_taylor[15];
         for (int n = 14; n >= 0; n--) p = p * t + fm_dawson_taylor[n];
@@ -101,6 +103,8 @@ static const double fm_erf_tab[FM_ERF_PIECES][FM_DAWSON_DEG + 1] = {
 /* erf(y), y >= 0 */
 static inline double fm_erf(double y)
 {
+    /* erf is odd; a NaN stays NaN: neither may reach the table index below */
+    if (!(y >= 0.0)) return y < 0.0 ? -fm_erf(-y) : y;
     if (y >= 0.5 * FM_ERF_PIECES) return 1.0;
     int j = (int)(2.0 * y);
     return fm_poly13(fm_erf_tab[j], 4.0 * y - (2.0 * j + 1.0));
@@ -113,6 +117,12 @@ static inline double fm_erf(double y)
 #define FM_PIO2_2 6.0771005090144714e-11
 static inline void fm_sincos(double x, double *s, double *c)
 {
+    /* outside the range (or NaN) the quadrant would not fit an int: libm instead */
+    if (!(fabs(x) <= 1e6)) {
+        *s = sin(x);
+        *c = cos(x);
+        return;
+    }
     /* nearest integer by the 1.5 2^52 shift (no libm call without SSE4.1) */
     double qf = (x * 0.63661977236758138 + 6755399441055744.0) - 6755399441055744.0;
     int q = (int)qf;

@@ -25,17 +25,58 @@ static void trim(const char **b, const char **e)
     while (*e > *b && isspace((unsigned char)(*e)[-1])) (*e)--;
 }
 
-void ini_error(const ini_doc *doc, const ini_kv *kv, char *err, size_t errlen, const char *fmt, ...)
+void ini_sanitize(char *s)
+{
+    /* printable ASCII only: a control character from the input (an escape sequence, a
+     * carriage return) must not reach a terminal or a log through a message */
+    for (; s && *s; s++)
+        if ((unsigned char)*s < 0x20 || (unsigned char)*s > 0x7e) *s = '?';
+}
+
+static void verror(const ini_doc *doc, const ini_kv *kv, const char *section, const char *key,
+                   char *err, size_t errlen, const char *fmt, va_list ap)
 {
     if (!err || !errlen) return;
-    int k = (kv && kv->line == 0)
-                ? snprintf(err, errlen, "command line (--set): %s: ", kv->key)
-                : snprintf(err, errlen, "%s:%d: %s: ", doc->path, kv ? kv->line : 0, kv ? kv->key : "");
-    if (k < 0 || (size_t)k >= errlen) return;
+    int k;
+    if (kv && kv->line == 0)
+        k = snprintf(err, errlen, "command line (--set): %s: ", kv->key);
+    else if (kv)
+        k = snprintf(err, errlen, "%s:%d: %s: ", doc->path, kv->line, kv->key);
+    else if (key && *key)
+        k = snprintf(err, errlen, "%s: [%s] %s: ", doc->path, section ? section : "", key);
+    else
+        k = snprintf(err, errlen, "%s: [%s]: ", doc->path, section ? section : "");
+    if (k >= 0 && (size_t)k < errlen) vsnprintf(err + k, errlen - (size_t)k, fmt, ap);
+    ini_sanitize(err);
+}
+
+void ini_error(const ini_doc *doc, const ini_kv *kv, char *err, size_t errlen, const char *fmt, ...)
+{
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(err + k, errlen - (size_t)k, fmt, ap);
+    verror(doc, kv, kv ? kv->section : "", kv ? kv->key : NULL, err, errlen, fmt, ap);
     va_end(ap);
+}
+
+void ini_error_key(ini_doc *doc, const char *section, const char *key, char *err, size_t errlen,
+                   const char *fmt, ...)
+{
+    ini_kv *kv = key ? ini_find(doc, section, key) : NULL;
+    va_list ap;
+    va_start(ap, fmt);
+    verror(doc, kv, section, key, err, errlen, fmt, ap);
+    va_end(ap);
+}
+
+/* a syntax error: "file:line: TOKEN: message", TOKEN the first word of the line (what a reader
+ * looks for in the file), printable characters only */
+static void syntax_error(char *err, size_t errlen, const char *path, int line, const char *b,
+                         const char *e, const char *msg)
+{
+    const char *t = b;
+    while (t < e && !isspace((unsigned char)*t) && t - b < 40) t++;
+    snprintf(err, errlen, "%s:%d: %.*s: %s", path, line, (int)(t - b), b, msg);
+    ini_sanitize(err);
 }
 
 static int add(ini_doc *doc, const char *sec, const char *kb, const char *ke, const char *vb,
@@ -79,13 +120,14 @@ static int parse_lines(ini_doc *doc, const char *path, const char *text, char *e
         if (b < e) {
             if (*b == '[') {
                 if (e[-1] != ']' || e - b < 3) {
-                    snprintf(err, errlen, "%s:%d: malformed section header", path, line);
+                    syntax_error(err, errlen, path, line, b, e,
+                                 "malformed section header (expected '[name]')");
                     return -1;
                 }
                 const char *sb = b + 1, *se = e - 1;
                 trim(&sb, &se);
                 if ((size_t)(se - sb) >= sizeof sec) {
-                    snprintf(err, errlen, "%s:%d: section name too long", path, line);
+                    syntax_error(err, errlen, path, line, b, e, "section name too long");
                     return -1;
                 }
                 memcpy(sec, sb, (size_t)(se - sb));
@@ -93,14 +135,14 @@ static int parse_lines(ini_doc *doc, const char *path, const char *text, char *e
             } else {
                 const char *eq = memchr(b, '=', (size_t)(e - b));
                 if (!eq) {
-                    snprintf(err, errlen, "%s:%d: expected 'key = value'", path, line);
+                    syntax_error(err, errlen, path, line, b, e, "expected 'key = value'");
                     return -1;
                 }
                 const char *kb = b, *ke = eq, *vb = eq + 1, *ve = e;
                 trim(&kb, &ke);
                 trim(&vb, &ve);
                 if (kb == ke) {
-                    snprintf(err, errlen, "%s:%d: missing key before '='", path, line);
+                    syntax_error(err, errlen, path, line, b, e, "missing key before '='");
                     return -1;
                 }
                 for (int i = 0; i < doc->n; i++)
@@ -109,15 +151,19 @@ static int parse_lines(ini_doc *doc, const char *path, const char *text, char *e
                         !strncmp(doc->kv[i].key, kb, (size_t)(ke - kb))) {
                         snprintf(err, errlen, "%s:%d: %.*s: duplicate key (first at line %d)",
                                  path, line, (int)(ke - kb), kb, doc->kv[i].line);
+                        ini_sanitize(err);
                         return -1;
                     }
                 if (vb == ve) {
                     snprintf(err, errlen, "%s:%d: %.*s: missing value", path, line,
                              (int)(ke - kb), kb);
+                    ini_sanitize(err);
                     return -1;
                 }
                 if (add(doc, sec, kb, ke, vb, ve, line)) {
-                    snprintf(err, errlen, "%s:%d: out of memory", path, line);
+                    snprintf(err, errlen, "%s:%d: %.*s: out of memory", path, line,
+                             (int)(ke - kb), kb);
+                    ini_sanitize(err);
                     return -1;
                 }
             }
@@ -144,6 +190,7 @@ int ini_read(ini_doc *doc, const char *path, char *err, size_t errlen)
     FILE *f = fopen(path, "rb");
     if (!f) {
         snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        ini_sanitize(err);
         return -1;
     }
     size_t cap = 4096, n = 0;
@@ -162,12 +209,14 @@ int ini_read(ini_doc *doc, const char *path, char *err, size_t errlen)
     fclose(f);
     if (!buf) {
         snprintf(err, errlen, "%s: out of memory", path);
+        ini_sanitize(err);
         return -1;
     }
     buf[n] = 0;
     if (memchr(buf, 0, n)) {
         free(buf);
-        snprintf(err, errlen, "%s: not a text file", path);
+        snprintf(err, errlen, "%s: not a text file (NUL byte)", path);
+        ini_sanitize(err);
         return -1;
     }
     int rc = ini_parse(doc, path, buf, err, errlen);

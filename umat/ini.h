@@ -47,7 +47,14 @@ int ini_has_section(const ini_doc *doc, const char *section);
  * the given sections (NULL-terminated list; NULL list = all sections), else 0.  Keys in
  * sections outside the list are reported as an unknown section. */
 int ini_check_unused(const ini_doc *doc, const char *const *sections, char *err, size_t errlen);
-/* Message helper: "file:line: key: " prefix for a found key. */
+/* Message helper: "file:line: key: " prefix for a found key ("file: [section]: " for a NULL
+ * kv).  Every message of this reader is printable ASCII (control characters become '?'). */
 void ini_error(const ini_doc *doc, const ini_kv *kv, char *err, size_t errlen, const char *fmt, ...)
     __attribute__((format(printf, 5, 6)));
+/* The same for key of section, wherever it is: "file:line: key: " where the file sets it,
+ * else "file: [section] key: " (a default, or a key the file lacks); key NULL: "file: [section]: ". */
+void ini_error_key(ini_doc *doc, const char *section, const char *key, char *err, size_t errlen,
+                   const char *fmt, ...) __attribute__((format(printf, 6, 7)));
+/* Replace every byte outside printable ASCII by '?', in place. */
+void ini_sanitize(char *s);
 #endif

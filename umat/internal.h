@@ -12,6 +12,11 @@ double cart_c1b_derived(const cart_params *p);
 /* CART_OK with J = det F, or CART_E_DETF (det F <= 0 or F not finite) / CART_E_COMPACTION
  * (J <= phi_sR): the one admissibility test of every entry point */
 int cart_admissible(const cart_plan *pl, const double F[9], double *J);
+/* k_0R(xi) of (7.50)-(7.51) at the local solid fraction phisR_xi (plan.c) */
+double cart_k0R_at(const cart_params *p, double phisR_xi, double phis_hom);
+/* cart_params_check, and *keys = the INI key(s) at fault, space-separated, most likely first
+ * (may be NULL) */
+int cart_params_check_keys(const cart_params *p, const char **keys, char *err, size_t errlen);
 /* cart_plan_init without the parameter checks, for parameters already checked */
 int cart_plan_build(cart_plan *pl, const cart_params *p, double xi, char *err, size_t errlen);
 /* the order of the sphere rules from the tolerance (sphere_order.c) */
@@ -19,7 +24,7 @@ void cart_sphere_order(const cart_params *p, double b, cart_plan *plan);
 /* Gauss points in Theta for the structure integral at anisotropy kappa of C */
 int cart_z_order(const cart_plan *pl, double kappa);
 
-/* parts (MODEL.md 3): each adds its energy, stress P S P^T and tangent P^4 : CC, given the
+/* parts (umat/MODEL.md 3): each adds its energy, stress P S P^T and tangent P^4 : CC, given the
  * kinematics below. */
 typedef struct cart_kin {
     double C[6], Cinv[6];   /* right Cauchy-Green and its inverse */

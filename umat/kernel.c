@@ -1,4 +1,4 @@
-/* kernel.c: W and its derivatives at one material point, summing the parts as MODEL.md 3
+/* kernel.c: W and its derivatives at one material point, summing the parts as umat/MODEL.md 3
  * writes them:  W = phi_sR U(J) + phi_0R V_0 + phi_1R [V_1i + V_1a].
  * Every part works with a push tensor P, so one code gives the material (P = I), spatial
  * (P = F) and rotated (P = U) measures: P S P^T and P^4 : CC. */
@@ -72,11 +72,22 @@ int cart_point(const cart_plan *pl, const double F[9], int frame, int want, cart
     if (!rc) rc = part_fibres(pl, &k, want, &W, s, t, &diag);
     if (rc) return res->status = rc;
 
-    for (int i = 0; i < 6; i++)
-        if (!isfinite(s[i])) return res->status = CART_E_RANGE;
-    for (int i = 0; i < 36; i++)
-        if (!isfinite(t[i])) return res->status = CART_E_RANGE;
-    if (!isfinite(W)) return res->status = CART_E_RANGE;
+    /* the outputs in their final form (1/J, the Jaumann terms), checked after the last
+     * transformation and only then written: an overflow there is CART_E_RANGE too */
+    double f = frame == CART_FRAME_MATERIAL ? 1.0 : 1.0 / J;
+    /* rotated frame: CalculiX wants the Truesdell tangent of Kirchhoff stress, no 1/J */
+    double ft = frame == CART_FRAME_SPATIAL ? 1.0 / J : 1.0;
+    double so[6], to[36], dd[36];
+    int bad = !isfinite(W);
+    for (int i = 0; i < 6; i++) bad |= !isfinite(so[i] = f * s[i]);
+    for (int i = 0; i < 36; i++) bad |= !isfinite(to[i] = ft * t[i]);
+    int jaumann = frame == CART_FRAME_SPATIAL && (want & CART_WANT_TANGENT);
+    if (jaumann && !bad) {
+        cart_ddsdde_jaumann(so, to, dd);
+        for (int i = 0; i < 36; i++) bad |= !isfinite(dd[i]);
+    }
+    if (!isfinite(diag.I4min) || !isfinite(diag.I4max) || !isfinite(diag.active)) bad = 1;
+    if (bad) return res->status = CART_E_RANGE;
 
     res->W = W;
     res->J = J;
@@ -84,12 +95,8 @@ int cart_point(const cart_plan *pl, const double F[9], int frame, int want, cart
     res->I4max = diag.I4max;
     res->active = diag.active;
     res->sphere_points = diag.sphere_points;
-    double f = frame == CART_FRAME_MATERIAL ? 1.0 : 1.0 / J;
-    for (int i = 0; i < 6; i++) res->stress[i] = f * s[i];
-    /* rotated frame: CalculiX wants the Truesdell tangent of Kirchhoff stress, no 1/J */
-    double ft = frame == CART_FRAME_SPATIAL ? 1.0 / J : 1.0;
-    for (int i = 0; i < 36; i++) res->tangent[i] = ft * t[i];
-    if (frame == CART_FRAME_SPATIAL && (want & CART_WANT_TANGENT))
-        cart_ddsdde_jaumann(res->stress, res->tangent, res->ddsdde);
+    memcpy(res->stress, so, sizeof so);
+    memcpy(res->tangent, to, sizeof to);
+    if (jaumann) memcpy(res->ddsdde, dd, sizeof dd);
     return CART_OK;
 }

@@ -9,7 +9,7 @@
 
 #define INF HUGE_VAL
 
-/* Thesis b(xi) table (MODEL.md 2, reading of Fig. 7.4). */
+/* Thesis b(xi) table (umat/MODEL.md 2, reading of Fig. 7.4). */
 static const double thesis_b_xi[5] = {0.0, 0.5, 0.7, 0.9, 1.0};
 static const double thesis_b_val[5] = {8.0, 4.0, 0.0, -4.0, -8.0};
 
@@ -185,10 +185,51 @@ double cart_c1b_derived(const cart_params *p)
                    E0 * (1 - 3 * p->nu0) / ((1 + p->nu0) * (1 - 2 * p->nu0)));
 }
 
-int cart_params_check(const cart_params *p, char *err, size_t errlen)
+/* The constants every plan is built from, at their worst over the depth (phis_min: the
+ * smallest phi_sR(xi), where the depth-dependent k_0R(xi) of (7.50) is largest).  NULL if all
+ * are finite, else the name of the first that is not. */
+static const char *derived_constants(const cart_params *p, double phis_min, double d[8])
+{
+    static const char *const names[8] = {"H_A0 = H_A0exp / phi0R", "lambda of H_A0, nu0",
+                                         "mu of H_A0, nu0", "a1, a2 of (7.6)", "alpha of (7.6)",
+                                         "alpha(xi) of (7.40)-(7.43)", "c1b", "k0R(xi) of (7.50)"};
+    double HA = p->H_A0exp / p->phi0R, nu = p->nu0;
+    double lam = HA * nu / (1.0 - nu), mu = HA * (1.0 - 2.0 * nu) / (2.0 * (1.0 - nu));
+    double a1 = p->beta * (2.0 * mu - lam) / (2.0 * mu + lam), a2 = p->beta * lam / (2.0 * mu + lam);
+    double alpha_hom = HA / (4.0 * p->beta);
+    /* largest depth scalings s0, s1 of (7.46) on [0, 1]: phi0 at its vertex, phi1 at xi = 0 */
+    double s0 = 1.0, s1 = 1.0;
+    if (p->depth_comp) {
+        s0 = cart_phi0_shape(0.038 / 0.124) / cart_phi0_shape_mean;
+        s1 = cart_phi1_shape(0.0) / cart_phi1_shape_mean;
+    }
+    double alpha = alpha_hom * (p->phi0R * pow(s0, 2.0 * p->beta) + p->phi1R * pow(s1, 2.0 * p->beta));
+    double c1b = p->c1b > 0.0 ? p->c1b : cart_c1b_derived(p);
+    double k0 = p->depth_k ? cart_k0R_at(p, phis_min, p->phi0R + p->phi1R) : p->k0R;
+    d[0] = HA;
+    d[1] = lam;
+    d[2] = mu;
+    d[3] = a1 + a2;
+    d[4] = alpha_hom;
+    d[5] = alpha;
+    d[6] = c1b * p->phi1R * s1;
+    d[7] = k0;
+    for (int i = 0; i < 8; i++)
+        if (!isfinite(d[i])) return names[i];
+    return NULL;
+}
+
+/* The checks.  *keys receives the INI key(s) at fault, space-separated, most likely first
+ * (a combined condition names every key it reads), so that an INI reader can point at the line
+ * the user wrote. */
+int cart_params_check_keys(const cart_params *p, const char **keys, char *err, size_t errlen)
 {
     int rc;
-#define R(k, v) if ((rc = range(k, v, err, errlen))) return rc
+    const char *keys_dummy;
+    if (!keys) keys = &keys_dummy;
+    *keys = "";
+#define R(k, v) if ((*keys = table[k].key, rc = range(k, v, err, errlen))) return rc
+#define FAILK(k, ...) do { *keys = (k); FAIL(__VA_ARGS__); } while (0)
     R(P_H_A0exp, p->H_A0exp);
     R(P_nu0, p->nu0);
     R(P_beta, p->beta);
@@ -204,74 +245,99 @@ int cart_params_check(const cart_params *p, char *err, size_t errlen)
     R(P_thickness, p->thickness);
     R(P_xi, p->xi);
     R(P_sphere_tol, p->sphere_tol);
-    if (p->q != floor(p->q)) FAIL("parameter q (PROPS(8)) = %.17g must be an integer >= 2", p->q);
+    /* the field is a tolerance; a fixed order is sphere_order (PROPS(21) >= 1 sets that) */
+    if (p->sphere_tol >= 1.0)
+        FAILK("sphere_tol", "parameter sphere_tol = %.17g must be a tolerance < 1 (a fixed order "
+              "is sphere_order)", p->sphere_tol);
+    if (p->q != floor(p->q)) FAILK("q", "parameter q (PROPS(8)) = %.17g must be an integer >= 2", p->q);
     if (p->phi0R <= 0.0)
-        FAIL("parameter phi0R (PROPS(10)) = %.17g must be > 0 (it normalises H_A0exp)", p->phi0R);
+        FAILK("phi0R", "parameter phi0R (PROPS(10)) = %.17g must be > 0 (it normalises H_A0exp)", p->phi0R);
     if (p->phi0R + p->phi1R >= 1.0)
-        FAIL("parameters phi0R + phi1R = %.17g must be < 1 (no fluid left)", p->phi0R + p->phi1R);
+        FAILK("phi1R phi0R", "parameters phi0R + phi1R = %.17g must be < 1 (no fluid left)", p->phi0R + p->phi1R);
     for (int k = 0; k < 3; k++)
-        if (!isfinite(p->K[k])) FAIL("parameter K (PROPS(%d)) = %.17g is not finite", 13 + k, p->K[k]);
+        if (!isfinite(p->K[k])) FAILK("K", "parameter K (PROPS(%d)) = %.17g is not finite", 13 + k, p->K[k]);
     if (p->depth_axis < 1 || p->depth_axis > 3)
-        FAIL("parameter depth_axis (PROPS(16)) = %d must be 1, 2 or 3", p->depth_axis);
-    if (!isfinite(p->z_bone)) FAIL("parameter z_bone (PROPS(17)) = %.17g is not finite", p->z_bone);
+        FAILK("depth_axis", "parameter depth_axis (PROPS(16)) = %d must be 1, 2 or 3", p->depth_axis);
+    if (!isfinite(p->z_bone)) FAILK("z_bone", "parameter z_bone (PROPS(17)) = %.17g is not finite", p->z_bone);
     if (p->fibres < 0 || p->fibres > 2)
-        FAIL("parameter fibres (PROPS(19)) = %d must be 0 (off), 1 (iso) or 2 (full)", p->fibres);
+        FAILK("fibres", "parameter fibres (PROPS(19)) = %d must be 0 (off), 1 (iso) or 2 (full)", p->fibres);
     if (p->sphere != CART_SPHERE_MERIDIAN && p->sphere != CART_SPHERE_DESIGN)
-        FAIL("parameter sphere = %d must be %d (meridian) or %d (design)", p->sphere,
+        FAILK("sphere", "parameter sphere = %d must be %d (meridian) or %d (design)", p->sphere,
              CART_SPHERE_MERIDIAN, CART_SPHERE_DESIGN);
     if (p->sphere_order < 0 ||
         (p->sphere == CART_SPHERE_MERIDIAN && p->sphere_order > GAUSS_NMAX) ||
         p->sphere_order > 10000000)
-        FAIL("parameter sphere_order = %d is outside [0, %d]", p->sphere_order,
+        FAILK("sphere_order sphere", "parameter sphere_order = %d is outside [0, %d]", p->sphere_order,
              p->sphere == CART_SPHERE_MERIDIAN ? GAUSS_NMAX : 10000000);
     /* phi_sR over the depth range, for J_crit */
-    double phis_max = p->phi0R + p->phi1R;
+    double phis_max = p->phi0R + p->phi1R, phis_min = phis_max;
     if (p->depth_comp) {
         /* phi_sR(xi) is a quadratic: its maximum on [0, 1] is at an end or at the vertex */
         double c2 = -0.062 * p->phi0R / cart_phi0_shape_mean + 0.062 * p->phi1R / cart_phi1_shape_mean;
         double c1 = 0.038 * p->phi0R / cart_phi0_shape_mean - 0.138 * p->phi1R / cart_phi1_shape_mean;
-        double xs[3] = {0.0, 1.0, c2 < 0.0 ? -c1 / (2.0 * c2) : 0.0};
+        double xs[3] = {0.0, 1.0, c2 != 0.0 ? -c1 / (2.0 * c2) : 0.0};
         phis_max = 0.0;
+        phis_min = HUGE_VAL;
         for (int i = 0; i < 3; i++) {
             double xi = fmin(1.0, fmax(0.0, xs[i]));
             double s = p->phi0R * cart_phi0_shape(xi) / cart_phi0_shape_mean +
                        p->phi1R * cart_phi1_shape(xi) / cart_phi1_shape_mean;
             if (s > phis_max) phis_max = s;
+            if (s < phis_min) phis_min = s;
         }
         if (phis_max >= 1.0)
-            FAIL("parameters phi0R = %g, phi1R = %g: the depth profiles (7.46) reach phi_sR = %g >= 1",
+            FAILK("phi1R phi0R depth_comp", "parameters phi0R = %g, phi1R = %g: the depth profiles (7.46) reach phi_sR = %g >= 1",
                  p->phi0R, p->phi1R, phis_max);
     }
     if (p->J_crit <= phis_max)
-        FAIL("parameter J_crit (PROPS(7)) = %.17g must exceed phi_sR = %.17g (admissible ]phi_sR, 1])",
+        FAILK("J_crit phi0R phi1R depth_comp", "parameter J_crit (PROPS(7)) = %.17g must exceed phi_sR = %.17g (admissible ]phi_sR, 1])",
              p->J_crit, phis_max);
+    /* Derived constants must be finite (a tiny admissible phi0R can make H_A0 = H_A0exp /
+     * phi0R overflow, and nothing downstream could then be finite): the plan of every depth
+     * is built from these, so a parameter set passing here gives a finite plan. */
+    {
+        double d[8];
+        const char *what = derived_constants(p, phis_min, d);
+        if (what)
+            FAILK("phi0R H_A0exp nu0 beta E1 nu1 c1b k0R M kappa e_Rhom",
+                  "parameters H_A0exp = %g MPa, phi0R = %.17g, nu0 = %g, beta = %g: the derived "
+                  "constant %s is not finite (admissible parameters give finite ones)",
+                  p->H_A0exp, p->phi0R, p->nu0, p->beta, what);
+    }
     if (p->fibres == CART_FIBRES_FULL && p->c1b == 0.0) {
         double c = cart_c1b_derived(p);
         if (!(c >= 0.0))
-            FAIL("parameter c1b derived by (7.49) from E1 = %g MPa, nu1 = %g is negative (%g MPa): "
+            FAILK("E1 nu1 c1b H_A0exp nu0 phi0R", "parameter c1b derived by (7.49) from E1 = %g MPa, nu1 = %g is negative (%g MPa): "
                  "raise E1 or set c1b (PROPS(6)) directly", p->E1, p->nu1, c);
     }
     if (p->depth_b) {
         if (p->nb < 1 || p->nb > CART_BTAB_MAX)
-            FAIL("parameter b_table has %d points, needs 1 to %d", p->nb, CART_BTAB_MAX);
+            FAILK("b_table", "parameter b_table has %d points, needs 1 to %d", p->nb, CART_BTAB_MAX);
         for (int i = 0; i < p->nb; i++) {
             if (!(p->b_xi[i] >= 0.0 && p->b_xi[i] <= 1.0) || (i && p->b_xi[i] <= p->b_xi[i - 1]))
-                FAIL("parameter b_table: xi = %g at point %d must increase within [0, 1]",
+                FAILK("b_table", "parameter b_table: xi = %g at point %d must increase within [0, 1]",
                      p->b_xi[i], i + 1);
-            R(P_b_table, p->b_val[i]);
+            *keys = "b_table";
+            if ((rc = range(P_b_table, p->b_val[i], err, errlen))) return rc;
         }
     }
     if (p->perm_model < 0 || p->perm_model > 2)
-        FAIL("parameter perm_model = %d must be 0 (const), 1 (holmes_mow) or 2 (fibre)", p->perm_model);
+        FAILK("perm_model", "parameter perm_model = %d must be 0 (const), 1 (holmes_mow) or 2 (fibre)", p->perm_model);
     R(P_k0R, p->k0R);
     R(P_M, p->perm_M);
     R(P_kappa, p->kappa);
     R(P_e_Rhom, p->e_Rhom);
     R(P_z_tol, p->z_tol);
     if (p->z_order < 0 || p->z_order > 64)
-        FAIL("parameter z_order = %d is outside [0, 64]", p->z_order);
+        FAILK("z_order", "parameter z_order = %d is outside [0, 64]", p->z_order);
 #undef R
+#undef FAILK
     return CART_OK;
+}
+
+int cart_params_check(const cart_params *p, char *err, size_t errlen)
+{
+    return cart_params_check_keys(p, NULL, err, errlen);
 }
 
 /* ---------------------------------------------------------------- PROPS */

@@ -1,7 +1,8 @@
-/* params_ini.c: material parameters from an INI section whose keys are MODEL.md's symbols
+/* params_ini.c: material parameters from an INI section whose keys are umat/MODEL.md's symbols
  * (the table in params.c).  Every malformed or unknown key is reported as file:line: key. */
 #include "cartumat.h"
 #include "ini.h"
+#include "internal.h"
 #include "params_ini.h"
 #include <stdio.h>
 #include <string.h>
@@ -104,12 +105,50 @@ int cart_params_from_ini_doc(cart_params *p, ini_doc *doc, const char *sec, char
                   "not used with depth_b = off; set depth_b = on or remove it");
         return CART_E_PARAM;
     }
-    char msg[400];
-    if (cart_params_check(p, msg, sizeof msg)) {
-        snprintf(err, errlen, "%s: [%s]: %s", doc->path, sec, msg);
-        return CART_E_PARAM;
+    const char *const secs[] = {sec, NULL};
+    return cart_params_check_ini(p, doc, secs, err, errlen);
+}
+
+void cart_params_error_at(ini_doc *doc, const char *const *secs, const char *keys, const char *msg,
+                          char *err, size_t errlen)
+{
+    /* the first of the keys (most likely first) that one of the sections sets */
+    const char *k = keys ? keys : "";
+    while (*k) {
+        while (*k == ' ') k++;
+        size_t n = strcspn(k, " ");
+        char key[64];
+        if (n && n < sizeof key) {
+            memcpy(key, k, n);
+            key[n] = 0;
+            for (int i = 0; secs[i]; i++) {
+                ini_kv *kv = ini_find(doc, secs[i], key);
+                if (kv) {
+                    ini_error(doc, kv, err, errlen, "%s", msg);
+                    return;
+                }
+            }
+        }
+        k += n;
     }
-    return CART_OK;
+    /* none set in the file: the value is a default; name the first key and the section */
+    char first[64] = "";
+    size_t n = keys ? strcspn(keys, " ") : 0;
+    if (n < sizeof first) {
+        memcpy(first, keys, n);
+        first[n] = 0;
+    }
+    ini_error_key(doc, secs[0], first[0] ? first : NULL, err, errlen, "%s", msg);
+}
+
+int cart_params_check_ini(const cart_params *p, ini_doc *doc, const char *const *secs, char *err,
+                          size_t errlen)
+{
+    const char *keys = "";
+    char msg[400];
+    if (!cart_params_check_keys(p, &keys, msg, sizeof msg)) return CART_OK;
+    cart_params_error_at(doc, secs, keys, msg, err, errlen);
+    return CART_E_PARAM;
 }
 
 int cart_params_from_ini(cart_params *p, const char *path, char *err, size_t errlen)
@@ -124,7 +163,7 @@ int cart_params_from_ini(cart_params *p, const char *path, char *err, size_t err
             rc = CART_E_PARAM;
         }
     if (!rc && !ini_has_section(&doc, "material")) {
-        snprintf(err, errlen, "%s: no [material] section", path);
+        ini_error_key(&doc, "material", NULL, err, errlen, "no [material] section in the file");
         rc = CART_E_PARAM;
     }
     if (!rc) rc = cart_params_from_ini_doc(p, &doc, "material", err, errlen);

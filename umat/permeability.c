@@ -1,4 +1,4 @@
-/* permeability.c: the permeability hook (MODEL.md 4).  Each model costs only what it needs:
+/* permeability.c: the permeability hook (umat/MODEL.md 4).  Each model costs only what it needs:
  *   const:      K = J k_0R C^-1                       (k = k_0R I)
  *   holmes_mow: K = J k_0(J) C^-1                     (k = k_0(J) I, (7.25))
  *   fibre:      K = g [a Z(C) + c C^-1],  g = k_0(J)/J, a = (J - phi1R) phi1R, c = (J - phi1R)^2
@@ -38,7 +38,7 @@ int cart_permeability(const cart_plan *pl, const double F[9], int want_tangent, 
 
     int fibre = pl->perm_model == CART_PERM_FIBRE && pl->phi1R > 0.0;
     double K[6], T[36] = {0};
-    res->sphere_points = 0;
+    int points = 0;
     if (!fibre) {
         /* K = J k0 C^-1 */
         double f = J * k0, df = k0 + J * dk0;
@@ -56,7 +56,7 @@ int cart_permeability(const cart_plan *pl, const double F[9], int want_tangent, 
         sphere_C_in_K(pl, C, CK);
         double lam[3];
         sym_eigenvalues(C, lam);
-        res->sphere_points = sphere_structure(pl, CK, cart_z_order(pl, lam[2] / lam[0]), ZK, dZK);
+        points = sphere_structure(pl, CK, cart_z_order(pl, lam[2] / lam[0]), ZK, dZK);
         sym_push(pl->R_K, ZK, Z);
         for (int i = 0; i < 6; i++) K[i] = ga * Z[i] + gc * Ci[i];
         if (want_tangent) {
@@ -70,24 +70,31 @@ int cart_permeability(const cart_plan *pl, const double F[9], int want_tangent, 
             tan_add_odot(T, -gc, Ci);
         }
     }
-    /* k = J^-1 F K F^T; D = J^-1 F F F F : dK/dC */
-    double k[6];
+    /* k = J^-1 F K F^T; D = J^-1 F F F F : dK/dC.  Every output is checked in its final form,
+     * and none is written unless all are finite (the header's promise) */
+    double k[6], D[36];
     sym_push(F, K, k);
-    for (int i = 0; i < 6; i++) k[i] /= J;
-    for (int i = 0; i < 6; i++)
-        if (!isfinite(k[i]) || !isfinite(K[i])) return res->status = CART_E_RANGE;
+    int bad = !isfinite(k0);
+    for (int i = 0; i < 6; i++) {
+        k[i] /= J;
+        bad |= !isfinite(k[i]) || !isfinite(K[i]);
+    }
+    if (want_tangent && !bad) {
+        double Q[36];
+        voigt_push_matrix(F, Q);
+        tan_push(Q, T, D);
+        for (int i = 0; i < 36; i++) {
+            D[i] /= J;
+            bad |= !isfinite(T[i]) || !isfinite(D[i]);
+        }
+    }
+    if (bad) return res->status = CART_E_RANGE;
     memcpy(res->k, k, sizeof k);
     memcpy(res->K, K, sizeof K);
     res->k0 = k0;
     res->J = J;
+    res->sphere_points = points;
     if (want_tangent) {
-        double Q[36], D[36];
-        voigt_push_matrix(F, Q);
-        tan_push(Q, T, D);
-        for (int i = 0; i < 36; i++) {
-            if (!isfinite(T[i])) return res->status = CART_E_RANGE;
-            D[i] /= J;
-        }
         memcpy(res->dK_dC, T, sizeof T);
         memcpy(res->D, D, sizeof D);
     }

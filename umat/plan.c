@@ -31,12 +31,17 @@ static double b_at(const cart_params *p, double xi)
 static void k_frame(const cart_params *p, double R[9])
 {
     double K[3] = {p->K[0], p->K[1], p->K[2]};
-    double n = sqrt(K[0] * K[0] + K[1] * K[1] + K[2] * K[2]);
-    if (n == 0.0) {
+    /* scale by the largest component first: |K|^2 of a finite K may overflow (1e227) or
+     * underflow (1e-170) although K has a direction; only K = 0 0 0 means the depth axis
+     * (cart_params_check has rejected a non-finite K) */
+    double amax = fmax(fabs(K[0]), fmax(fabs(K[1]), fabs(K[2])));
+    if (!(amax > 0.0) || !isfinite(amax)) {
         K[0] = K[1] = K[2] = 0.0;
-        K[p->depth_axis - 1] = 1.0;
-        n = 1.0;
+        K[(p->depth_axis >= 1 && p->depth_axis <= 3) ? p->depth_axis - 1 : 2] = 1.0;
+        amax = 1.0;
     }
+    for (int i = 0; i < 3; i++) K[i] /= amax;
+    double n = sqrt(K[0] * K[0] + K[1] * K[1] + K[2] * K[2]);   /* in [1, sqrt 3] */
     for (int i = 0; i < 3; i++) K[i] /= n;
     int m = 0;
     for (int i = 1; i < 3; i++)
@@ -56,13 +61,40 @@ static void k_frame(const cart_params *p, double R[9])
 
 /* k_0R(xi) of (7.50)-(7.51): the local composition read as a deformation of the
  * homogeneous tissue (phi_sR,hom = phi0R + phi1R, the depth averages). */
-static double k0R_at(const cart_params *p, double phisR_xi, double phis_hom)
+double cart_k0R_at(const cart_params *p, double phisR_xi, double phis_hom)
 {
     double eR = (1.0 - phisR_xi) / phisR_xi;
     double Jx = (1.0 + eR) / (1.0 + p->e_Rhom);
     double base = (Jx - phis_hom) / (1.0 - phis_hom);
     if (!(base > 0.0)) return 0.0;
     return p->k0R * pow(base, p->kappa) * exp(0.5 * p->perm_M * (Jx * Jx - 1.0));
+}
+
+/* Every constant of a plan is finite, or CART_E_PARAM: cart_params_check bounds them over the
+ * depth range, this is the last word (also for the UMATHT hand-over, which it does not see). */
+static int plan_finite(const cart_plan *pl, char *err, size_t errlen)
+{
+    const double v[] = {pl->phi0R, pl->phi1R, pl->phisR, pl->alpha, pl->a1, pl->a2, pl->beta,
+                        pl->penalty_w, pl->J_crit, pl->r, pl->c_fib, pl->c1b, pl->dens.a,
+                        pl->dens.norm, pl->dens.E2, pl->dens.E4, pl->tol, pl->clip, pl->k0R,
+                        pl->perm_M, pl->kappa, pl->z_digits, pl->R_K[0], pl->R_K[1], pl->R_K[2],
+                        pl->R_K[3], pl->R_K[4], pl->R_K[5], pl->R_K[6], pl->R_K[7], pl->R_K[8]};
+    static const char *const name[] = {"phi0R(xi)", "phi1R(xi)", "phi_sR(xi)", "alpha", "a1",
+                                       "a2", "beta", "penalty weight", "J_crit", "r", "c_fib",
+                                       "c1b", "density a", "density norm", "density E2",
+                                       "density E4", "sphere_tol", "density clip", "k0R(xi)",
+                                       "M", "kappa", "z_tol digits", "K frame", "K frame",
+                                       "K frame", "K frame", "K frame", "K frame", "K frame",
+                                       "K frame", "K frame"};
+    _Static_assert(sizeof v / sizeof v[0] == sizeof name / sizeof name[0], "names");
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        if (!isfinite(v[i])) {
+            snprintf(err, errlen, "derived constant %s = %g at depth xi = %g is not finite "
+                     "(parameters out of the range where the model is defined)", name[i], v[i],
+                     pl->xi);
+            return CART_E_PARAM;
+        }
+    return CART_OK;
 }
 
 int cart_plan_init(cart_plan *pl, const cart_params *p, double xi, char *err, size_t errlen)
@@ -126,10 +158,10 @@ int cart_plan_build(cart_plan *pl, const cart_params *p, double xi, char *err, s
     cart_sphere_order(p, b, pl);
 
     pl->perm_model = p->perm_model;
-    pl->k0R = p->depth_k ? k0R_at(p, pl->phisR, p->phi0R + p->phi1R) : p->k0R;
+    pl->k0R = p->depth_k ? cart_k0R_at(p, pl->phisR, p->phi0R + p->phi1R) : p->k0R;
     pl->perm_M = p->perm_M;
     pl->kappa = p->kappa;
-    return CART_OK;
+    return plan_finite(pl, err, errlen);
 }
 
 int cart_perm_plan_init(cart_plan *pl, const cart_params *p, double phi1R, double phisR, double b,
@@ -162,8 +194,8 @@ int cart_perm_plan_init(cart_plan *pl, const cart_params *p, double phi1R, doubl
     d.b = b;
     cart_sphere_order(&d, b, pl);
     pl->perm_model = d.perm_model;
-    pl->k0R = d.depth_k ? k0R_at(&d, phisR, phisR_hom) : d.k0R;
+    pl->k0R = d.depth_k ? cart_k0R_at(&d, phisR, phisR_hom) : d.k0R;
     pl->perm_M = d.perm_M;
     pl->kappa = d.kappa;
-    return CART_OK;
+    return plan_finite(pl, err, errlen);
 }

@@ -3,7 +3,7 @@
  * The fibre ensemble needs only the 15 fourth moments of rho restricted to the tension set
  *   A4[ijk] = int_{S^2} rho(M) H(M.CM - 1) M1^i M2^j M3^k ds,   i + j + k = 4,
  * in the K-frame (M3 along K): with A = M (x) M, the stress S_1a = 2 c (C:A4 - A2) and the
- * tangent CC_1a = 4 c A4, A2 = tr_34 A4, A0 = tr A2 (MODEL.md 3).  Every rule below returns
+ * tangent CC_1a = 4 c A4, A2 = tr_34 A4, A0 = tr A2 (umat/MODEL.md 3).  Every rule below returns
  * these moments; the order n = i + j indexes blocks: idx = n(n+1)/2 + j.
  * H(0) = 0: a fibre at exactly I4 = 1 carries nothing (measure zero for the exact rules).
  */

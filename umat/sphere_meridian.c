@@ -214,8 +214,13 @@ static void cf_arc(inner_rule *r, double Cs, double Ss, double Ce, double Se, do
 static void inner_piece(inner_rule *r, double t0, double t1, double m[5])
 {
     double len = t1 - t0;
+    if (isnan(len)) {
+        m[0] = NAN;   /* propagates to the output check (CART_E_RANGE), no NaN to int below */
+        return;
+    }
     if (len <= 0.0) return;
-    int pieces = (int)ceil(len / r->piece - 1e-9);
+    double pf = ceil(len / r->piece - 1e-9);
+    int pieces = pf < 1e6 ? (int)pf : 1000000;
     if (pieces < 1) pieces = 1;
     double h = len / pieces, half = 0.5 * h;
     double m0 = 0, m1 = 0, m2 = 0, m3 = 0, m4 = 0;

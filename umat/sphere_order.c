@@ -14,12 +14,16 @@
 int cart_z_order(const cart_plan *pl, double kappa)
 {
     if (pl->z_fixed) return pl->z_fixed;
+    /* kappa is infinite when the smallest eigenvalue of C underflows, NaN if C is not finite:
+     * both get the largest order, and the double is clamped before it becomes an int */
+    if (!(kappa < HUGE_VAL)) return 64;
     double d = pl->z_digits, lk = log2(kappa > 1.0 ? kappa : 1.0);
     double ab = fmin(fabs(pl->dens.b), 12.0);
     double nk = d * (1.0 + 0.75 * lk) + 2.0 + 2.0 * lk;
     double nb = d * (1.0 + 0.0375 * ab) + 2.0 + 0.625 * ab;
-    int n = (int)ceil(fmax(nk, nb));
-    return n > 64 ? 64 : (n < 4 ? 4 : n);
+    double n = ceil(fmax(nk, nb));
+    if (!(n < 64.0)) return 64;   /* also NaN */
+    return n < 4.0 ? 4 : (int)n;
 }
 
 static int pow2_at_least(int n)

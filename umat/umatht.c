@@ -89,11 +89,7 @@ int cart_umatht_point(const double *props, int nprops, const double *statev, int
     return cart_permeability(&plan, statev + CART_SV_F, 0, res);
 }
 
-void umatht_(double *u, double *dudt, double *dudg, double *flux, double *dfdt, double *dfdg,
-             double *statev, double *temp, double *dtemp, double *dtemdx, double *time,
-             double *dtime, double *predef, double *dpred, char *cmname, int *ntgrd, int *nstatv,
-             double *props, int *nprops, double *coords, double *pnewdt, int *noel, int *npt,
-             int *layer, int *kspt, int *kstep, int *kinc, size_t cmname_len)
+void umatht_(CART_UMATHT_ARGS)
 {
     (void)temp; (void)dtemp; (void)time; (void)dtime; (void)predef; (void)dpred; (void)coords;
     (void)noel; (void)npt; (void)layer; (void)kspt; (void)kstep; (void)kinc;
@@ -127,12 +123,24 @@ void umatht_(double *u, double *dudt, double *dudg, double *flux, double *dfdt, 
     const double *kk = calculix ? r.K : r.k;
     double sign = calculix ? 1.0 : -1.0;
     static const int vo[3][3] = {{0, 3, 4}, {3, 1, 5}, {4, 5, 2}};
+    double fl[3], dg[9];
+    int bad = 0;
     for (int i = 0; i < n; i++) {
         double f = 0.0;
         for (int j = 0; j < n; j++) {
             f -= kk[vo[i][j]] * dtemdx[j];
-            dfdg[i + n * j] = sign * kk[vo[i][j]];
+            dg[i + n * j] = sign * kk[vo[i][j]];
         }
-        flux[i] = f;
+        fl[i] = f;
+        bad |= !isfinite(f);
     }
+    if (bad) {
+        /* a pressure gradient that is not finite, or a flux that overflows: not an answer */
+        if (*pnewdt < 0.0 || *pnewdt > 0.25) *pnewdt = 0.25;
+        for (int i = 0; i < n * n; i++) dfdg[i] = 0.0;
+        for (int i = 0; i < n; i++) flux[i] = 0.0;
+        return;
+    }
+    memcpy(flux, fl, (size_t)n * sizeof *fl);
+    memcpy(dfdg, dg, (size_t)(n * n) * sizeof *dg);
 }

@@ -56,9 +56,13 @@ $(BIN)/amalg/test_%: $(OBJ)/verification/test_%.o $(LIBCART_AMALG)
 	$(CC) $(LDFLAGS) $^ -o $@ $(LDLIBS)
 $(BIN)/test_amalgamation: verification/test_amalgamation.sh $(AMALG) $(LIBCART_PUB)
 	@mkdir -p $(dir $@)
-	sed -e 's|@AMALG@|$(AMALG)|' -e 's|@LIBA@|$(LIBCART_PUB)|' $< > $@ && chmod +x $@
-# test_bad_input runs matpoint from its own directory: the amalgamation's matpoint
+	sed -e 's|@AMALG@|$(AMALG)|' -e 's|@LIBA@|$(LIBCART_PUB)|' -e 's|@LDFLAGS@|$(LDFLAGS)|' $< > $@ && chmod +x $@
+# Tests run the programs beside them (dirname of argv[0]): matpoint linked with the
+# amalgamation, the other programs as links to the regular ones.
 $(BIN)/amalg/matpoint: $(OBJ)/verification/matpoint.o $(LIBCART_AMALG)
 	@mkdir -p $(dir $@)
 	$(CC) $(LDFLAGS) $^ -o $@ $(LDLIBS)
-$(BIN)/amalg/test_bad_input: | $(BIN)/amalg/matpoint
+$(BIN)/amalg/.programs: $(PROGRAMS) $(BIN)/amalg/matpoint
+	@for p in $(filter-out %/matpoint,$(PROGRAMS)); do ln -sf ../$$(basename $$p) $(BIN)/amalg/$$(basename $$p); done
+	@touch $@
+$(AMALG_TEST_BINS): | $(BIN)/amalg/.programs

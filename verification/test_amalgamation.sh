@@ -3,7 +3,7 @@
 # with user=FILE.  It must compile alone with `cc -c -std=c11` (no include path, no flags), with
 # the project's warnings as errors too, export exactly names of the public surface, and be
 # usable by a host: a tiny C host calls umat_ from it and gets the archive's stress.
-amalg=@AMALG@; liba=@LIBA@
+amalg=@AMALG@; liba=@LIBA@; ldflags="@LDFLAGS@"   # the archive is the sanitizer build under SAN=1
 pass=0; fail=0
 ok() { pass=$((pass + 1)); }
 ko() { fail=$((fail + 1)); echo "FAIL: $1" >&2; }
@@ -41,7 +41,7 @@ int main(void)
 C
     cp "$(dirname "$amalg")/cartumat.h" "$tmp/"
     if cc -std=c11 -I"$tmp" "$tmp/host.c" "$tmp/plain.o" -lm -lpthread -o "$tmp/host_a" 2>"$tmp/err" &&
-       cc -std=c11 -I"$tmp" "$tmp/host.c" "$liba" -lm -lpthread -o "$tmp/host_l" 2>>"$tmp/err"; then
+       cc -std=c11 $ldflags -I"$tmp" "$tmp/host.c" "$liba" -lm -lpthread -o "$tmp/host_l" 2>>"$tmp/err"; then
         a=$("$tmp/host_a"); l=$("$tmp/host_l")
         [ -n "$a" ] && [ "$a" = "$l" ] && ok || ko "host stress differs: amalgamation '$a', archive '$l'"
     else

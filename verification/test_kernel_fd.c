@@ -1,7 +1,7 @@
 /* test_kernel_fd.c: the energy is the source of truth.  At >= 200 random deformations
  * (det F in [0.5, 2], shear up to 0.5) and b in {-50, -8, -1, 0, 1, 8, 50}:
  *   S (as P = F S) against central differences of W,
- *   the Abaqus DDSDDE against the Jaumann finite-difference check of MODEL.md 3,
+ *   the Abaqus DDSDDE against the Jaumann finite-difference check of umat/MODEL.md 3,
  *   the material tangent CC against central differences of S(C),
  *   the rotated frame (CalculiX ABAQUSNL) against R^T sigma R and U^4 : CC,
  * each to a relative error <= 1e-6 (of the largest component). */

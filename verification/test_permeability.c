@@ -1,4 +1,4 @@
-/* test_permeability.c: the permeability hook (MODEL.md 4) and its UMATHT entry.
+/* test_permeability.c: the permeability hook (umat/MODEL.md 4) and its UMATHT entry.
  *  - dK/dC against central differences of K(C), and the spatial tangent D against
  *    differences of k(F) along dF = dL F, at >= 200 random deformations, b in {-8, 0, 8};
  *  - k symmetric positive definite; k -> 0 as J -> phi_sR; k = k0R [(1 - phi1R)^2 +

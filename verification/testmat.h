@@ -88,7 +88,7 @@ static inline void tm_fd_dWdF(const cart_plan *pl, const double F[9], double h, 
     }
 }
 
-/* The Jaumann check of MODEL.md 3: dF = (h/2)(e_k(x)e_l + e_l(x)e_k) F; column kl of DDSDDE is
+/* The Jaumann check of umat/MODEL.md 3: dF = (h/2)(e_k(x)e_l + e_l(x)e_k) F; column kl of DDSDDE is
  * (J(F+dF) sigma(F+dF) - J(F-dF) sigma(F-dF)) / (2 h J). */
 static inline void tm_fd_ddsdde(const cart_plan *pl, const double F[9], double h, double D[36])
 {

@@ -56,14 +56,7 @@ static double *bp_slot(int noel, int npt)
     return p + ((size_t)((noel - 1) % BP_CHUNK) * BP_NPT + (size_t)(npt - 1)) * BP_SLOT;
 }
 
-void __wrap_umat_(double *stress, double *statev, double *ddsdde, double *sse, double *spd,
-                  double *scd, double *rpl, double *ddsddt, double *drplde, double *drpldt,
-                  double *stran, double *dstran, double *time, double *dtime, double *temp,
-                  double *dtemp, double *predef, double *dpred, char *cmname, int *ndi,
-                  int *nshr, int *ntens, int *nstatv, double *props, int *nprops,
-                  double *coords, double *drot, double *pnewdt, double *celent,
-                  double *dfgrd0, double *dfgrd1, int *noel, int *npt, int *layer, int *kspt,
-                  int *kstep, int *kinc, size_t cmname_len)
+void __wrap_umat_(CART_UMAT_ARGS)
 {
     if (*nstatv < BP_NSTATV) {
         char msg[128];
@@ -74,15 +67,12 @@ void __wrap_umat_(double *stress, double *statev, double *ddsdde, double *sse, d
         bp_fatal("the pore-pressure term is written for 3-D elements in mode CART_TL "
                  "(*MATERIAL, NAME=ABAQUSCART_TL...)");
     if (statev[CART_SV_XISET] != 1.0) {
-        /* initial state: the deck gives beta as SDV 3 (see make_decks.py, sdv_init), which
+        /* initial state: the deck gives beta as SDV 3 (see verification/hosts/calculix/make_decks.py, sdv_init), which
          * umat_ overwrites with J */
         statev[BP_SV_BETA] = statev[CART_SV_J];
     }
     double pnew_in = *pnewdt;
-    __real_umat_(stress, statev, ddsdde, sse, spd, scd, rpl, ddsddt, drplde, drpldt, stran,
-                 dstran, time, dtime, temp, dtemp, predef, dpred, cmname, ndi, nshr, ntens,
-                 nstatv, props, nprops, coords, drot, pnewdt, celent, dfgrd0, dfgrd1, noel, npt,
-                 layer, kspt, kstep, kinc, cmname_len);
+    __real_umat_(CART_UMAT_ARGNAMES);
     double *slot = bp_slot(*noel, *npt);
     if (*pnewdt != pnew_in && *pnewdt > 0) return;   /* cut back requested: nothing to add */
     /* F row-major from the column-major DFGRD1 */
@@ -108,12 +98,7 @@ void __wrap_umat_(double *stress, double *statev, double *ddsdde, double *sse, d
     memcpy(slot, statev, sizeof(double) * BP_SLOT);
 }
 
-void __wrap_umatht_(double *u, double *dudt, double *dudg, double *flux, double *dfdt,
-                    double *dfdg, double *statev, double *temp, double *dtemp, double *dtemdx,
-                    double *time, double *dtime, double *predef, double *dpred, char *cmname,
-                    int *ntgrd, int *nstatv, double *props, int *nprops, double *coords,
-                    double *pnewdt, int *noel, int *npt, int *layer, int *kspt, int *kstep,
-                    int *kinc, size_t cmname_len)
+void __wrap_umatht_(CART_UMATHT_ARGS)
 {
     if (*nstatv < BP_NSTATV) {
         char msg[128];
@@ -123,9 +108,7 @@ void __wrap_umatht_(double *u, double *dudt, double *dudg, double *flux, double 
     /* undo CalculiX's reset (thermmodel.f): umat_'s state of this pass, p and beta */
     const double *slot = bp_slot(*noel, *npt);
     if (slot[CART_SV_XISET] == 1.0) memcpy(statev, slot, sizeof(double) * BP_SLOT);
-    __real_umatht_(u, dudt, dudg, flux, dfdt, dfdg, statev, temp, dtemp, dtemdx, time, dtime,
-                   predef, dpred, cmname, ntgrd, nstatv, props, nprops, coords, pnewdt, noel,
-                   npt, layer, kspt, kstep, kinc, cmname_len);
+    __real_umatht_(CART_UMATHT_ARGNAMES);
 }
 
 void dflux_(double *flux, double *sol, int *kstep, int *kinc, double *time, int *noel, int *npt,

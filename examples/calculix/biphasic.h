@@ -28,36 +28,14 @@
  * and both before the assembly (results.c, mafillsmmain.c). */
 #ifndef CCX_BIPHASIC_H
 #define CCX_BIPHASIC_H
+#include "cartumat.h"
 #include <stddef.h>
 
-void __wrap_umat_(double *stress, double *statev, double *ddsdde, double *sse, double *spd,
-                  double *scd, double *rpl, double *ddsddt, double *drplde, double *drpldt,
-                  double *stran, double *dstran, double *time, double *dtime, double *temp,
-                  double *dtemp, double *predef, double *dpred, char *cmname, int *ndi,
-                  int *nshr, int *ntens, int *nstatv, double *props, int *nprops,
-                  double *coords, double *drot, double *pnewdt, double *celent,
-                  double *dfgrd0, double *dfgrd1, int *noel, int *npt, int *layer, int *kspt,
-                  int *kstep, int *kinc, size_t cmname_len);
-void __real_umat_(double *stress, double *statev, double *ddsdde, double *sse, double *spd,
-                  double *scd, double *rpl, double *ddsddt, double *drplde, double *drpldt,
-                  double *stran, double *dstran, double *time, double *dtime, double *temp,
-                  double *dtemp, double *predef, double *dpred, char *cmname, int *ndi,
-                  int *nshr, int *ntens, int *nstatv, double *props, int *nprops,
-                  double *coords, double *drot, double *pnewdt, double *celent,
-                  double *dfgrd0, double *dfgrd1, int *noel, int *npt, int *layer, int *kspt,
-                  int *kstep, int *kinc, size_t cmname_len);
-void __wrap_umatht_(double *u, double *dudt, double *dudg, double *flux, double *dfdt,
-                    double *dfdg, double *statev, double *temp, double *dtemp, double *dtemdx,
-                    double *time, double *dtime, double *predef, double *dpred, char *cmname,
-                    int *ntgrd, int *nstatv, double *props, int *nprops, double *coords,
-                    double *pnewdt, int *noel, int *npt, int *layer, int *kspt, int *kstep,
-                    int *kinc, size_t cmname_len);
-void __real_umatht_(double *u, double *dudt, double *dudg, double *flux, double *dfdt,
-                    double *dfdg, double *statev, double *temp, double *dtemp, double *dtemdx,
-                    double *time, double *dtime, double *predef, double *dpred, char *cmname,
-                    int *ntgrd, int *nstatv, double *props, int *nprops, double *coords,
-                    double *pnewdt, int *noel, int *npt, int *layer, int *kspt, int *kstep,
-                    int *kinc, size_t cmname_len);
+/* same argument lists as umat_ / umatht_ (written out once, in cartumat.h) */
+void __wrap_umat_(CART_UMAT_ARGS);
+void __real_umat_(CART_UMAT_ARGS);
+void __wrap_umatht_(CART_UMATHT_ARGS);
+void __real_umatht_(CART_UMATHT_ARGS);
 /* CalculiX's user body flux (dflux.f argument list; the character lengths come last) */
 void dflux_(double *flux, double *sol, int *kstep, int *kinc, double *time, int *noel, int *npt,
             double *coords, int *jltyp, double *temp, double *press, char *loadtype,

@@ -9,12 +9,13 @@
 set -u
 BIP=$1 HIST=$2 ANA=$3 RUN=$4
 HERE=$(cd "$(dirname "$0")" && pwd)
+DECKS=$(cd "$HERE/../../../examples/calculix/decks" && pwd)
 case $BIP in /*) ;; *) BIP=$PWD/$BIP ;; esac
 case $HIST in /*) ;; *) HIST=$PWD/$HIST ;; esac
 case $ANA in /*) ;; *) ANA=$PWD/$ANA ;; esac
 name=unconfined_sector_c3d20r
 d=$RUN/$name
-rm -rf "$d" && mkdir -p "$d" && cp "$HERE/decks/$name.inp" "$d/" || exit 2
+rm -rf "$d" && mkdir -p "$d" && cp "$DECKS/$name.inp" "$d/" || exit 2
 export OMP_NUM_THREADS=2
 echo "biphasic study: $name in $BIP (about 1 minute; progress in $d/$name.sta)" >&2
 t0=$(date +%s)

@@ -3,7 +3,7 @@
 single-element and meshed-block cases).  Run from anywhere; the decks are committed, so a user
 only needs this script to change a case.
 
-Every deck uses the same 21 PROPS (thesis defaults, MODEL.md 2) except b; fibre axis K = 0 0 0
+Every deck uses the same 21 PROPS (thesis defaults, umat/MODEL.md 2) except b; fibre axis K = 0 0 0
 (= the depth axis, z).  Units: um, uN, MPa (1 MPa = 1 uN/um^2): the samples are 1 mm cubes,
 written as 1000 um.  Why not mm and N: CalculiX 2.20 treats any residual force below 1e-6 (in
 deck units, nonlingeo.c: "if(ram[0]<1.e-6) ram[0]=0.") as zero, which for a 1 mm cube in N is
@@ -15,7 +15,7 @@ import math
 import os
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-OUT = os.path.join(HERE, "decks")
+OUT = os.path.join(HERE, "..", "..", "..", "examples", "calculix", "decks")
 
 # PROPS 1..21 (layout: umat/README.md, umat/params.c); b (PROPS 12) is set per case
 PHI0 = 0.065 - 0.062 / 3.0
@@ -104,7 +104,7 @@ def block(n, etype, more_sets=(), dims=None, size=None):
 
 
 def header(title):
-    return ("** %s\n** written by examples/calculix/make_decks.py; units um, uN, MPa "
+    return ("** %s\n** written by verification/hosts/calculix/make_decks.py; units um, uN, MPa "
             "(see make_decks.py for why)\n" % title)
 
 
@@ -166,7 +166,7 @@ def rotated(case, mode, b, title):
 
 
 # UMATHT constants (umat/umatht.c): perm_model (1 Holmes-Mow, 2 fibre-directed), k0R, M, kappa
-# (Holmes 1986, MODEL.md 4), depth_k = 0, z_tol.  k0R = 1e-3 mm^4/(N s) = 1e3 um^4/(uN s).
+# (Holmes 1986, umat/MODEL.md 4), depth_k = 0, z_tol.  k0R = 1e-3 mm^4/(N s) = 1e3 um^4/(uN s).
 K0R_DECK = 1e-3 * 1e6
 def thermal_props(model):
     return [{"hm": 1, "fibre": 2}[model], K0R_DECK, 4.638, 0.0848, 0, 1e-10]

@@ -15,9 +15,10 @@
 # "N passed, N failed" line, and RUNDIR/summary.txt; exit status 1 on any miss.
 set -u
 CCX=$1 DUMMY=$2 CMP=$3 MP=$4 RUN=$5 DARCY=$6 BIPHASIC=$7 TERZ=$8 HIST=$9 PROPS=${10} REFFE=${11}
-ROOT=$(cd "$(dirname "$0")/../.." && pwd)
+ROOT=$(cd "$(dirname "$0")/../../.." && pwd)
 HERE=$(cd "$(dirname "$0")" && pwd)
-DECKS=$HERE/decks
+USER_DIR=$ROOT/examples/calculix   # what a user copies: decks, README
+DECKS=$USER_DIR/decks
 case $CCX in /*) ;; *) CCX=$PWD/$CCX ;; esac
 case $DUMMY in /*) ;; *) DUMMY=$PWD/$DUMMY ;; esac
 case $CMP in /*) ;; *) CMP=$PWD/$CMP ;; esac
@@ -259,7 +260,7 @@ darcy_wrong_convention() {
 }
 
 readme_block() {
-    blk=$(sed -n '/^    \*USER MATERIAL, CONSTANTS=21/,/^    \*DEPVAR/p' "$HERE/README.md" | sed 's/^    //')
+    blk=$(sed -n '/^    \*USER MATERIAL, CONSTANTS=21/,/^    \*DEPVAR/p' "$USER_DIR/README.md" | sed 's/^    //')
     deck=$(sed -n '/^\*USER MATERIAL, CONSTANTS=21/,/^\*DEPVAR/p' "$DECKS/tension_b5_c3d8_tl.inp")
     props=$(printf '%s\n' "$blk" | grep -v '^\*' | tr -d ' ' | tr '\n' ',')
     if [ -n "$blk" ] && [ "$blk" = "$deck" ] && "$MP" --check-props "$props" > /dev/null 2>&1; then
