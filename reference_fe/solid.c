@@ -2,30 +2,22 @@
  * UMAT for a CAX element with NLGEOM: NTENS = 4 (NDI = 3, NSHR = 1, order r, z, hoop, rz),
  * DFGRD0/DFGRD1 column-major in (r, z, theta), COORDS = reference coordinates, one STATEV array
  * per point, CMNAME "CART", PNEWDT < 1 = "cut the increment".  DDSDDE is the Jaumann-rate
- * tangent C^MJ (umat/MODEL.md 3); the spatial elasticity c is recovered by subtracting its stress
- * terms, c_ijkl = C^MJ_ijkl - (d_ik s_jl + d_il s_jk + d_jk s_il + d_jl s_ik) / 2. */
+ * tangent C^MJ (umat/MODEL.md 3); the spatial elasticity c is recovered by removing its stress
+ * terms with the library's cart_ddsdde_spatial. */
 #include "model.h"
 #include <string.h>
 
-/* Voigt index pairs of NTENS = 4: 11, 22, 33, 12 */
-static const int vi[4] = {0, 1, 2, 0}, vj[4] = {0, 1, 2, 1};
-
-static double s3(const double sig[4], int i, int j)
-{
-    if (i == j) return sig[i];
-    if ((i == 0 && j == 1) || (i == 1 && j == 0)) return sig[3];
-    return 0.0;
-}
-
+/* NTENS = 4 (11, 22, 33, 12; Fortran-order DDSDDE) through the library's 6x6 inverse of the
+ * Jaumann terms, cart_ddsdde_spatial: the formula lives in umat/kernel.c only.  The 13 and 23
+ * rows and columns are zero for an axisymmetric point (no shear out of the r-z plane). */
 void fe_jaumann_to_spatial(const double sig[4], const double D[16], double c[16])
 {
+    double s6[6] = {sig[0], sig[1], sig[2], sig[3], 0.0, 0.0}, D6[36] = {0}, c6[36];
     for (int I = 0; I < 4; I++)
-        for (int J = 0; J < 4; J++) {
-            int i = vi[I], j = vj[I], k = vi[J], l = vj[J];
-            double extra = (i == k ? s3(sig, j, l) : 0.0) + (i == l ? s3(sig, j, k) : 0.0) +
-                           (j == k ? s3(sig, i, l) : 0.0) + (j == l ? s3(sig, i, k) : 0.0);
-            c[4 * I + J] = D[I + 4 * J] - 0.5 * extra;
-        }
+        for (int J = 0; J < 4; J++) D6[6 * I + J] = D[I + 4 * J];
+    cart_ddsdde_spatial(s6, D6, c6);
+    for (int I = 0; I < 4; I++)
+        for (int J = 0; J < 4; J++) c[4 * I + J] = c6[6 * I + J];
 }
 
 int fe_solid(const fe_model *m, fe_gp *g, int noel, int npt, double t, const double F[9],

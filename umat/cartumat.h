@@ -197,6 +197,9 @@ int cart_point(const cart_plan *plan, const double F[9], int frame, int want, ca
 
 /* Abaqus NLGEOM tangent from Cauchy stress and spatial elasticity (umat/MODEL.md 3). */
 void cart_ddsdde_jaumann(const double sigma[6], const double c[36], double ddsdde[36]);
+/* Its inverse, for hosts that need the spatial elasticity c back from an Abaqus DDSDDE
+ * (row-major 6x6 both): c = ddsdde - the same stress terms. */
+void cart_ddsdde_spatial(const double sigma[6], const double ddsdde[36], double c[36]);
 
 /* ------------------------------------------------------------------ permeability hook
  * umat/MODEL.md 4.  Outputs the spatial permeability k, the material permeability

@@ -19,7 +19,11 @@ const char *cart_status_name(int status)
     }
 }
 
-void cart_ddsdde_jaumann(const double sg[6], const double c[36], double D[36])
+/* The stress terms that separate the Jaumann-rate tangent from the spatial elasticity
+ * (umat/MODEL.md 3): out = in + sign (d_ik s_jl + d_il s_jk + d_jk s_il + d_jl s_ik) / 2.
+ * The one place of this formula: umat_ adds it (sign +1), a host that wants c back from
+ * DDSDDE removes it (sign -1, cart_ddsdde_spatial). */
+static void jaumann_terms(const double sg[6], const double in[36], double sign, double out[36])
 {
     double S[9];
     sym_to_mat(sg, S);
@@ -29,9 +33,19 @@ void cart_ddsdde_jaumann(const double sg[6], const double c[36], double D[36])
             int k = voigt_i[J], l = voigt_j[J];
             double extra = (i == k ? S[3 * j + l] : 0.0) + (i == l ? S[3 * j + k] : 0.0) +
                            (j == k ? S[3 * i + l] : 0.0) + (j == l ? S[3 * i + k] : 0.0);
-            D[6 * I + J] = c[6 * I + J] + 0.5 * extra;
+            out[6 * I + J] = in[6 * I + J] + sign * 0.5 * extra;
         }
     }
+}
+
+void cart_ddsdde_jaumann(const double sg[6], const double c[36], double D[36])
+{
+    jaumann_terms(sg, c, 1.0, D);
+}
+
+void cart_ddsdde_spatial(const double sg[6], const double D[36], double c[36])
+{
+    jaumann_terms(sg, D, -1.0, c);
 }
 
 int cart_admissible(const cart_plan *pl, const double F[9], double *J)

@@ -197,8 +197,28 @@ static void check_ini(void)
     remove(path);
 }
 
+/* the Jaumann stress terms and their inverse: one formula (umat/kernel.c), two directions */
+static void check_jaumann(void)
+{
+    unsigned long long seed = 7;
+    double sg[6], c[36], D[36], back[36];
+    for (int i = 0; i < 6; i++) sg[i] = 2.0 * tl_rand(&seed) - 1.0;
+    for (int i = 0; i < 36; i++) c[i] = 2.0 * tl_rand(&seed) - 1.0;
+    cart_ddsdde_jaumann(sg, c, D);
+    cart_ddsdde_spatial(sg, D, back);
+    double worst = 0.0;
+    for (int i = 0; i < 36; i++) worst = fmax(worst, fabs(back[i] - c[i]));
+    CHECK(worst < 1e-15, "cart_ddsdde_spatial(cart_ddsdde_jaumann(c)) != c: %g", worst);
+    /* entries by hand: D_1111 = c_1111 + 2 s11; D_1212 = c_1212 + (s11 + s22)/2;
+     * D_1112 = c_1112 + s12 (I = 11, J = 12: d_ik s_jl + d_il s_jk = s12 + 0, d_jk s_il ...) */
+    CHECK_REL(D[0], c[0] + 2.0 * sg[0], 1e-14, 1.0, "D_1111");
+    CHECK_REL(D[6 * 3 + 3], c[21] + 0.5 * (sg[0] + sg[1]), 1e-14, 1.0, "D_1212");
+    CHECK_REL(D[3], c[3] + sg[3], 1e-14, 1.0, "D_1112");
+}
+
 int main(void)
 {
+    check_jaumann();
     static double F[NPT * 9], X[NPT * 3];
     unsigned long long seed = 20261218;
     for (int i = 0; i < NPT; i++) {
