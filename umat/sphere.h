@@ -31,7 +31,8 @@ int sphere_design(const cart_plan *plan, const double D[6], double A4[SYM4_N]);
 int sphere_structure(const cart_plan *plan, const double CK[6], int n_theta, double Z[6],
                      double dZ[SYM4_N]);
 
-/* Moments over the whole sphere, closed form from E2, E4 of the density. */
+/* The moment algebra (moments.c).  Moments over the whole sphere, closed form from E2, E4 of
+ * the density. */
 void sphere_full_moments(const cart_density *d, double A4[SYM4_N]);
 /* moment index of each entry of the 6x6 Voigt matrix (row-major) */
 extern const unsigned char sym4_of_voigt[36];
