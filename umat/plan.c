@@ -97,6 +97,21 @@ static int plan_finite(const cart_plan *pl, char *err, size_t errlen)
     return CART_OK;
 }
 
+/* The part of a plan both builders share (the solid's and the UMATHT hand-over's): density
+ * and K-frame at concentration b, rule orders, permeability; pl->phisR is already set. */
+static int plan_orientation_perm(cart_plan *pl, const cart_params *p, double b, double phisR_hom,
+                                 char *err, size_t errlen)
+{
+    density_init(&pl->dens, b);
+    k_frame(p, pl->R_K);
+    cart_sphere_order(p, b, pl);
+    pl->perm_model = p->perm_model;
+    pl->k0R = p->depth_k ? cart_k0R_at(p, pl->phisR, phisR_hom) : p->k0R;
+    pl->perm_M = p->perm_M;
+    pl->kappa = p->kappa;
+    return plan_finite(pl, err, errlen);
+}
+
 int cart_plan_init(cart_plan *pl, const cart_params *p, double xi, char *err, size_t errlen)
 {
     int rc = cart_params_check(p, err, errlen);
@@ -151,17 +166,8 @@ int cart_plan_build(cart_plan *pl, const cart_params *p, double xi, char *err, s
     pl->c1b = p->c1b > 0.0 ? p->c1b : cart_c1b_derived(p);
     pl->c_fib = (p->fibres == CART_FIBRES_FULL) ? phi1 * pl->c1b : 0.0;
 
-    double b = b_at(p, xi);
-    density_init(&pl->dens, b);
-    k_frame(p, pl->R_K);
     pl->sphere = p->sphere;
-    cart_sphere_order(p, b, pl);
-
-    pl->perm_model = p->perm_model;
-    pl->k0R = p->depth_k ? cart_k0R_at(p, pl->phisR, p->phi0R + p->phi1R) : p->k0R;
-    pl->perm_M = p->perm_M;
-    pl->kappa = p->kappa;
-    return plan_finite(pl, err, errlen);
+    return plan_orientation_perm(pl, p, b_at(p, xi), p->phi0R + p->phi1R, err, errlen);
 }
 
 int cart_perm_plan_init(cart_plan *pl, const cart_params *p, double phi1R, double phisR, double b,
@@ -189,13 +195,6 @@ int cart_perm_plan_init(cart_plan *pl, const cart_params *p, double phi1R, doubl
         snprintf(err, errlen, "permeability hand-over invalid: K = 0 0 0");
         return CART_E_PARAM;
     }
-    density_init(&pl->dens, b);
-    k_frame(&d, pl->R_K);
     d.b = b;
-    cart_sphere_order(&d, b, pl);
-    pl->perm_model = d.perm_model;
-    pl->k0R = d.depth_k ? cart_k0R_at(&d, phisR, phisR_hom) : d.k0R;
-    pl->perm_M = d.perm_M;
-    pl->kappa = d.kappa;
-    return plan_finite(pl, err, errlen);
+    return plan_orientation_perm(pl, &d, b, phisR_hom, err, errlen);
 }
