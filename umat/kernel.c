@@ -25,17 +25,9 @@ const char *cart_status_name(int status)
  * DDSDDE removes it (sign -1, cart_ddsdde_spatial). */
 static void jaumann_terms(const double sg[6], const double in[36], double sign, double out[36])
 {
-    double S[9];
-    sym_to_mat(sg, S);
-    for (int I = 0; I < 6; I++) {
-        int i = voigt_i[I], j = voigt_j[I];
-        for (int J = 0; J < 6; J++) {
-            int k = voigt_i[J], l = voigt_j[J];
-            double extra = (i == k ? S[3 * j + l] : 0.0) + (i == l ? S[3 * j + k] : 0.0) +
-                           (j == k ? S[3 * i + l] : 0.0) + (j == l ? S[3 * i + k] : 0.0);
-            out[6 * I + J] = in[6 * I + J] + sign * 0.5 * extra;
-        }
-    }
+    static const double one[6] = {1, 1, 1, 0, 0, 0};
+    memcpy(out, in, 36 * sizeof out[0]);
+    tan_add_odot_pair(out, sign, one, sg);
 }
 
 void cart_ddsdde_jaumann(const double sg[6], const double c[36], double D[36])

@@ -216,15 +216,22 @@ void tan_add_dyad(double T[36], double f, const double a[6], const double b[6])
         for (int J = 0; J < 6; J++) T[6 * I + J] += f * a[I] * b[J];
 }
 
-void tan_add_odot(double T[36], double f, const double a[6])
+void tan_add_odot_pair(double T[36], double f, const double a[6], const double b[6])
 {
-    double A[9];
+    double A[9], B[9];
     sym_to_mat(a, A);
+    sym_to_mat(b, B);
     for (int I = 0; I < 6; I++) {
         int i = voigt_i[I], j = voigt_j[I];
         for (int J = 0; J < 6; J++) {
             int k = voigt_i[J], l = voigt_j[J];
-            T[6 * I + J] += f * 0.5 * (A[3 * i + k] * A[3 * j + l] + A[3 * i + l] * A[3 * j + k]);
+            T[6 * I + J] += f * 0.5 * (A[3 * i + k] * B[3 * j + l] + A[3 * i + l] * B[3 * j + k] +
+                                       B[3 * i + k] * A[3 * j + l] + B[3 * i + l] * A[3 * j + k]);
         }
     }
+}
+
+void tan_add_odot(double T[36], double f, const double a[6])
+{
+    tan_add_odot_pair(T, 0.5 * f, a, a);
 }

@@ -38,6 +38,9 @@ void tan_push(const double Q[36], const double T[36], double out[36]);  /* Q T Q
 /* Fourth-order builders (accumulate: out += f * ...) */
 void tan_add_dyad(double T[36], double f, const double a[6], const double b[6]); /* a (x) b */
 void tan_add_odot(double T[36], double f, const double a[6]);  /* (a_ik a_jl + a_il a_jk)/2 */
+/* T += f (a (.) b + b (.) a), the symmetrised product of two symmetric tensors: the
+ * Jaumann stress terms are T += (I (.) s + s (.) I) (umat/kernel.c) */
+void tan_add_odot_pair(double T[36], double f, const double a[6], const double b[6]);
 
 void mat6_mul(const double A[36], const double B[36], double AB[36]);
 #endif
