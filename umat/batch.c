@@ -207,22 +207,9 @@ int cart_umat_batch(int n, const char *cmname, int ntens, const double *props, i
     cart_params p;   /* the check umat_ would otherwise end the process on */
     rc = cart_params_from_props(&p, props, nprops, err, errlen);
     if (rc) return rc;
-    batch_job jb;
-    memset(&jb, 0, sizeof jb);
-    jb.kind = 0;
-    jb.perm = &p;
-    jb.cmname = cmname;
-    jb.ntens = ntens;
-    jb.nprops = nprops;
-    jb.nstatv = nstatv;
-    jb.props = props;
-    jb.F = F;
-    jb.coords = coords;
-    jb.statev = statev;
-    jb.stress = stress;
-    jb.ddsdde = ddsdde;
-    jb.sse = sse;
-    jb.pnewdt = pnewdt;
+    batch_job jb = {.kind = 0, .perm = &p, .cmname = cmname, .ntens = ntens, .nprops = nprops,
+                    .nstatv = nstatv, .props = props, .F = F, .coords = coords, .statev = statev,
+                    .stress = stress, .ddsdde = ddsdde, .sse = sse, .pnewdt = pnewdt};
     return run_batch(&jb, n, nthreads, bad, err, errlen);
 }
 
@@ -243,18 +230,8 @@ int cart_perm_batch(int n, const double *props, int nprops, const double *tprops
     cart_params_copy_perm(&p, &t);
     rc = cart_params_check(&p, err, errlen);
     if (rc) return rc;
-    batch_job jb;
-    memset(&jb, 0, sizeof jb);
-    jb.kind = 1;
-    jb.perm = &p;
-    jb.F = F;
-    jb.coords = coords;
-    jb.want_tangent = want_tangent != 0;
-    jb.k = k;
-    jb.K = K;
-    jb.dK_dC = dK_dC;
-    jb.D = D;
-    jb.k0 = k0;
-    jb.J = J;
+    batch_job jb = {.kind = 1, .perm = &p, .F = F, .coords = coords,
+                    .want_tangent = want_tangent != 0, .k = k, .K = K, .dK_dC = dK_dC, .D = D,
+                    .k0 = k0, .J = J};
     return run_batch(&jb, n, nthreads, bad, err, errlen);
 }
