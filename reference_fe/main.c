@@ -60,6 +60,12 @@ int main(int argc, char **argv)
         return 2;
     }
     free(sets);
+    {   /* admissible but outside the calibrated ranges (umat/README.md): warn once */
+        char warn[2048];
+        if (cart_params_warnings(&sc.mat, warn, sizeof warn))
+            for (char *line = strtok(warn, "\n"); line; line = strtok(NULL, "\n"))
+                fprintf(stderr, "reference_fe: %s: warning: %s\n", scene, line);
+    }
     if (out) snprintf(sc.out_dir, sizeof sc.out_dir, "%s", out);
     static fe_model m;
     if (fe_model_init(&m, &sc, err, sizeof err)) {

@@ -1,6 +1,7 @@
 /* scene.c: INI scene -> fe_scene, with file:line: key messages (umat/ini.h). */
 #include "scene.h"
 #include "ini.h"
+#include "ini_table.h"
 #include "params_ini.h"
 #include <math.h>
 #include <stdio.h>
@@ -12,36 +13,59 @@
         if ((call) < 0) goto fail;    \
     } while (0)
 
+/* The scene's keys: section, type, field, default and the range each must lie in (the checks
+ * that read several keys, or the radius, are written out in parse). */
+static const char *const w_elem[] = {"q9", "q8", NULL};
+static const char *const w_contact[] = {"bonded", "frictionless", NULL};
+static const char *const w_lateral[] = {"free", "confined", NULL};
+static const char *const w_linear[] = {"band", "klu", NULL};
+#define F(f) .offset = offsetof(fe_scene, f)
+#define WITHIN(l, h, w) .check = INI_WITHIN, .lo = (l), .hi = (h), .what = (w)
+#define POSITIVE(l, h, w) .check = INI_POSITIVE, .lo = (l), .hi = (h), .what = (w)
+static const ini_row rows[] = {
+    /* mm; the height is also the material's thickness unless [material] sets one */
+    {"geometry", "radius", INI_DOUBLE, F(radius), .def = 1.5, POSITIVE(1e-9, 1e9, "mm")},
+    {"geometry", "height", INI_DOUBLE, F(height), .def = 1.0, POSITIVE(1e-9, 1e9, "mm")},
+    {"mesh", "nr", INI_INT, F(nr), .def = 8},
+    {"mesh", "nz", INI_INT, F(nz), .def = 6},
+    {"mesh", "element", INI_WORD, F(elem), .def = FE_Q9, .words = w_elem},
+    {"mesh", "grade_r", INI_DOUBLE, F(grade_r), .def = 1.0, WITHIN(1e-4, 1e4, "element size ratio")},
+    {"mesh", "grade_z", INI_DOUBLE, F(grade_z), .def = 1.0, WITHIN(1e-4, 1e4, "element size ratio")},
+    {"boundary", "base", INI_WORD, F(base), .def = FE_BONDED, .words = w_contact},
+    {"boundary", "platen", INI_WORD, F(platen), .def = FE_FRICTIONLESS, .words = w_contact},
+    {"boundary", "lateral", INI_WORD, F(lateral), .def = FE_LAT_FREE, .words = w_lateral},
+    {"effects", "fluid", INI_BOOL, F(fluid), .def = 1},
+    {"solver", "rtol", INI_DOUBLE, F(rtol), .def = 1e-5, POSITIVE(1e-14, 0.5, NULL)},
+    {"solver", "atol_u", INI_DOUBLE, F(atol_u), .def = 1e-7, POSITIVE(0, HUGE_VAL, NULL)},
+    {"solver", "atol_p", INI_DOUBLE, F(atol_p), .def = 1e-7, POSITIVE(0, HUGE_VAL, NULL)},
+    {"solver", "linear", INI_WORD, F(linsol), .def = FE_LS_BAND, .words = w_linear},
+    {"solver", "max_steps", INI_INT, F(max_steps), .def = 20000, WITHIN(1, 2e9, NULL)},
+    {"solver", "h_init", INI_DOUBLE, F(h_init), .def = 0.0, WITHIN(0, HUGE_VAL, "s, 0 = IDA's choice")},
+    {"solver", "h_max", INI_DOUBLE, F(h_max), .def = 0.0, WITHIN(0, HUGE_VAL, "s, 0 = no limit")},
+    {"solver", "threads", INI_INT, F(threads), .def = 0, WITHIN(0, 64, "0 = all cores")},
+    {"solver", "drained_steps", INI_INT, F(drained_steps), .def = 10, WITHIN(1, 1e6, NULL)},
+    {"solver", "newton_tol", INI_DOUBLE, F(newton_tol), .def = 1e-10, POSITIVE(0, HUGE_VAL, NULL)},
+    {"solver", "newton_max", INI_INT, F(newton_max), .def = 30, WITHIN(1, 1e6, NULL)},
+    {"solver", "ida_maxcor", INI_INT, F(ida_maxcor), .def = 4, WITHIN(1, 100, NULL)},
+    {"outputs", "dir", INI_STRING, F(out_dir), .sdef = "out/reference_fe", .size = sizeof ((fe_scene *)0)->out_dir},
+    {"outputs", "vtk_times", INI_LIST, F(vtk_times), .size = FE_VTK_MAX, .count_at = offsetof(fe_scene, nvtk)},
+    {"outputs", "probe_xi", INI_DOUBLE, F(probe_xi), .def = 0.5, WITHIN(0, 1, "depth")},
+    {"outputs", "probe_R", INI_DOUBLE, F(probe_R), .def = -1.0},   /* set from the radius in parse */
+    {"outputs", "progress", INI_BOOL, F(progress), .def = 1},
+    {"outputs", "csv_every", INI_INT, F(csv_every), .def = 1, WITHIN(1, 2e9, NULL)},
+};
+#undef F
+#undef WITHIN
+#undef POSITIVE
+#define NROWS ((int)(sizeof rows / sizeof rows[0]))
+#define READ(sec) TRY(ini_table_read(rows, NROWS, sec, doc, s, err, errlen))
+#define CHECK_RANGES(sec) TRY(ini_table_check(rows, NROWS, sec, doc, s, err, errlen))
+
 static void defaults(fe_scene *s)
 {
     memset(s, 0, sizeof *s);
-    s->radius = 1.5;
-    s->height = 1.0;
-    s->nr = 8;
-    s->nz = 6;
-    s->elem = FE_Q9;
-    s->grade_r = 1.0;
-    s->grade_z = 1.0;
-    s->base = FE_BONDED;
-    s->platen = FE_FRICTIONLESS;
-    s->lateral = FE_LAT_FREE;
+    ini_table_defaults(rows, NROWS, s);
     s->drain_lateral = 1;
-    s->fluid = 1;
-    s->rtol = 1e-5;
-    s->atol_u = 1e-7;
-    s->atol_p = 1e-7;
-    s->linsol = FE_LS_BAND;
-    s->max_steps = 20000;
-    s->threads = 0;
-    s->drained_steps = 10;
-    s->newton_tol = 1e-10;
-    s->newton_max = 30;
-    s->ida_maxcor = 4;
-    strcpy(s->out_dir, "out/reference_fe");
-    s->probe_xi = 0.5;
-    s->probe_R = -1.0;   /* set from the radius below */
-    s->progress = 1;
-    s->csv_every = 1;
 }
 
 /* "a:b a:b ..." pairs */
@@ -143,33 +167,16 @@ static int effect_overrides(fe_scene *s, ini_doc *doc, char *err, size_t errlen)
 
 static int parse(fe_scene *s, ini_doc *doc, char *err, size_t errlen)
 {
-    static const char *const elems[] = {"q9", "q8", NULL};
-    static const char *const contact[] = {"bonded", "frictionless", NULL};
-    static const char *const lateral[] = {"free", "confined", NULL};
-    static const char *const lin[] = {"band", "klu", NULL};
-    int idx, rc;
-    /* geometry */
-    TRY(ini_double(doc, "geometry", "radius", &s->radius, err, errlen));
-    TRY(ini_double(doc, "geometry", "height", &s->height, err, errlen));
-    TRY(positive(doc, "geometry", "radius", s->radius, err, errlen));
-    TRY(positive(doc, "geometry", "height", s->height, err, errlen));
-    /* mm; the height is also the material's thickness unless [material] sets one */
-    TRY(within(doc, "geometry", "radius", s->radius, 1e-9, 1e9, "mm", err, errlen));
-    TRY(within(doc, "geometry", "height", s->height, 1e-9, 1e9, "mm", err, errlen));
-    /* mesh */
-    TRY(ini_int(doc, "mesh", "nr", &s->nr, err, errlen));
-    TRY(ini_int(doc, "mesh", "nz", &s->nz, err, errlen));
-    TRY(rc = ini_word(doc, "mesh", "element", elems, &idx, err, errlen));
-    if (rc == 1) s->elem = idx;
-    TRY(ini_double(doc, "mesh", "grade_r", &s->grade_r, err, errlen));
-    TRY(ini_double(doc, "mesh", "grade_z", &s->grade_z, err, errlen));
+    int rc;
+    READ("geometry");
+    CHECK_RANGES("geometry");
+    READ("mesh");
     if (s->nr < 1 || s->nr > 2000 || s->nz < 1 || s->nz > 2000) {
         ini_error_key(doc, "mesh", s->nr < 1 || s->nr > 2000 ? "nr" : "nz", err, errlen,
                       "element count must be in [1, 2000]");
         return -1;
     }
-    TRY(within(doc, "mesh", "grade_r", s->grade_r, 1e-4, 1e4, "element size ratio", err, errlen));
-    TRY(within(doc, "mesh", "grade_z", s->grade_z, 1e-4, 1e4, "element size ratio", err, errlen));
+    CHECK_RANGES("mesh");
     /* material: the depth axis of the axisymmetric scene is Z (coordinate 2) */
     if (!ini_has_section(doc, "material")) {
         ini_error_key(doc, "material", NULL, err, errlen, "no [material] section in the scene");
@@ -183,13 +190,7 @@ static int parse(fe_scene *s, ini_doc *doc, char *err, size_t errlen)
                       "must be 2 in an axisymmetric scene (Z is coordinate 2)");
         return -1;
     }
-    /* boundary */
-    TRY(rc = ini_word(doc, "boundary", "base", contact, &idx, err, errlen));
-    if (rc == 1) s->base = idx;
-    TRY(rc = ini_word(doc, "boundary", "platen", contact, &idx, err, errlen));
-    if (rc == 1) s->platen = idx;
-    TRY(rc = ini_word(doc, "boundary", "lateral", lateral, &idx, err, errlen));
-    if (rc == 1) s->lateral = idx;
+    READ("boundary");
     ini_kv *dr = ini_find(doc, "boundary", "drained");
     if (dr) {
         s->drain_lateral = s->drain_top = s->drain_base = 0;
@@ -255,46 +256,26 @@ static int parse(fe_scene *s, ini_doc *doc, char *err, size_t errlen)
         }
     }
     /* effects */
-    TRY(ini_bool(doc, "effects", "fluid", &s->fluid, err, errlen));
+    READ("effects");
     if (effect_overrides(s, doc, err, errlen)) return -1;
     /* solver */
-    TRY(ini_double(doc, "solver", "rtol", &s->rtol, err, errlen));
-    TRY(ini_double(doc, "solver", "atol_u", &s->atol_u, err, errlen));
-    TRY(ini_double(doc, "solver", "atol_p", &s->atol_p, err, errlen));
-    TRY(rc = ini_word(doc, "solver", "linear", lin, &idx, err, errlen));
-    if (rc == 1) s->linsol = idx;
-    TRY(ini_int(doc, "solver", "max_steps", &s->max_steps, err, errlen));
-    TRY(ini_double(doc, "solver", "h_init", &s->h_init, err, errlen));
-    TRY(ini_double(doc, "solver", "h_max", &s->h_max, err, errlen));
-    TRY(ini_int(doc, "solver", "threads", &s->threads, err, errlen));
-    TRY(ini_int(doc, "solver", "drained_steps", &s->drained_steps, err, errlen));
-    TRY(ini_double(doc, "solver", "newton_tol", &s->newton_tol, err, errlen));
-    TRY(ini_int(doc, "solver", "newton_max", &s->newton_max, err, errlen));
-    TRY(ini_int(doc, "solver", "ida_maxcor", &s->ida_maxcor, err, errlen));
-    TRY(positive(doc, "solver", "rtol", s->rtol, err, errlen));
-    TRY(positive(doc, "solver", "atol_u", s->atol_u, err, errlen));
-    TRY(positive(doc, "solver", "atol_p", s->atol_p, err, errlen));
-    TRY(positive(doc, "solver", "newton_tol", s->newton_tol, err, errlen));
-    TRY(within(doc, "solver", "max_steps", s->max_steps, 1, 2e9, NULL, err, errlen));
-    TRY(within(doc, "solver", "drained_steps", s->drained_steps, 1, 1e6, NULL, err, errlen));
-    TRY(within(doc, "solver", "newton_max", s->newton_max, 1, 1e6, NULL, err, errlen));
-    TRY(within(doc, "solver", "ida_maxcor", s->ida_maxcor, 1, 100, NULL, err, errlen));
-    TRY(within(doc, "solver", "threads", s->threads, 0, 64, "0 = all cores", err, errlen));
-    TRY(within(doc, "solver", "h_init", s->h_init, 0, HUGE_VAL, "s, 0 = IDA's choice", err, errlen));
-    TRY(within(doc, "solver", "h_max", s->h_max, 0, HUGE_VAL, "s, 0 = no limit", err, errlen));
-    TRY(within(doc, "solver", "rtol", s->rtol, 1e-14, 0.5, NULL, err, errlen));
+    READ("solver");
+    CHECK_RANGES("solver");
     /* outputs */
-    TRY(ini_string(doc, "outputs", "dir", s->out_dir, sizeof s->out_dir, err, errlen));
-    TRY(rc = ini_double_list(doc, "outputs", "vtk_times", s->vtk_times, FE_VTK_MAX, &s->nvtk, err,
-                             errlen));
-    TRY(ini_double(doc, "outputs", "probe_xi", &s->probe_xi, err, errlen));
-    TRY(ini_double(doc, "outputs", "probe_R", &s->probe_R, err, errlen));
-    TRY(ini_bool(doc, "outputs", "progress", &s->progress, err, errlen));
-    TRY(ini_int(doc, "outputs", "csv_every", &s->csv_every, err, errlen));
+    READ("outputs");
     if (!ini_find(doc, "outputs", "probe_R")) s->probe_R = 0.05 * s->radius;
-    TRY(within(doc, "outputs", "probe_xi", s->probe_xi, 0, 1, "depth", err, errlen));
+    CHECK_RANGES("outputs");
     TRY(within(doc, "outputs", "probe_R", s->probe_R, 0, s->radius, "mm, [0, radius]", err, errlen));
-    TRY(within(doc, "outputs", "csv_every", s->csv_every, 1, 2e9, NULL, err, errlen));
+    /* the axis probe sits at depth probe_xi of the material's depth coordinate: inside the mesh */
+    double Zp = s->mat.z_bone + s->probe_xi * s->mat.thickness;
+    if (!(Zp >= 0.0 && Zp <= s->height * (1.0 + 1e-12))) {
+        char msg[300];
+        snprintf(msg, sizeof msg, "the axis probe at Z = z_bone + probe_xi thickness = %g mm is "
+                 "outside the cylinder [0, %g] mm", Zp, s->height);
+        const char *const ps[] = {"outputs", "material", NULL};
+        cart_params_error_at(doc, ps, "probe_xi thickness z_bone", msg, err, errlen);
+        return -1;
+    }
     for (int k = 0; k < s->nvtk; k++)
         if (!(s->vtk_times[k] >= 0.0) || (k && !(s->vtk_times[k] > s->vtk_times[k - 1]))) {
             ini_error_key(doc, "outputs", "vtk_times", err, errlen,

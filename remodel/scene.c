@@ -2,6 +2,7 @@
  * is "file:line: key: message"), and the range checks. */
 #include "remodel.h"
 #include "ini.h"
+#include "ini_table.h"
 #include "params_ini.h"
 #include <math.h>
 #include <stdarg.h>
@@ -9,37 +10,48 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Every key of the scene: section, type, field, default (Table 8.1).  The range checks are
+ * check_at's (they also run without a file, rm_scene_check). */
+static const char *const dens_words[] = {"gaussian", "mirrored", NULL};
+static const double prof_def[] = {0, 100, 200, 500, 1000};
+static const double track_def[] = {1.0, 1.25, 1.5, 1.75, 2.0};
+#define F(f) .offset = offsetof(rm_scene, f)
+static const ini_row rows[] = {
+    {"geometry", "R0", INI_DOUBLE, F(R0), .def = 1.0},
+    {"geometry", "R1", INI_DOUBLE, F(R1), .def = 2.0},
+    {"material", "phi0R", INI_DOUBLE, F(phi0R), .def = 0.8},
+    {"material", "phi1R", INI_DOUBLE, F(phi1R), .def = 0.2},
+    {"material", "c0", INI_DOUBLE, F(c0), .def = 0.03574},
+    {"material", "c1", INI_DOUBLE, F(c1), .def = 0.03574},
+    {"material", "c2", INI_DOUBLE, F(c2), .def = 0.3574},
+    {"material", "s", INI_DOUBLE, F(s), .def = 0.5},
+    {"material", "density", INI_WORD, F(density), .def = RM_DENS_GAUSS, .words = dens_words},
+    {"load", "lambda0", INI_DOUBLE, F(lambda0), .def = 0.020},
+    {"remodelling", "remodel", INI_BOOL, F(remodel), .def = 1},
+    {"remodelling", "Gamma", INI_DOUBLE, F(Gamma), .def = 1.0},
+    {"remodelling", "y_ext", INI_DOUBLE, F(y_ext), .def = 0.0},
+    /* degrees in the file, radians in the struct */
+    {"remodelling", "omega0", INI_DOUBLE, F(omega0), .def = 45.0 * M_PI / 180.0, .scale = M_PI / 180.0},
+    {"numerics", "n_radial", INI_INT, F(n_radial), .def = 24},
+    {"numerics", "quad_tol", INI_DOUBLE, F(quad_tol), .def = 1e-12},
+    {"numerics", "rtol", INI_DOUBLE, F(rtol), .def = 1e-8},
+    {"numerics", "max_hoop_stretch", INI_DOUBLE, F(max_hoop), .def = 10.0},
+    {"output", "t_end", INI_DOUBLE, F(t_end), .def = 1000.0},
+    {"output", "n_out", INI_INT, F(n_out), .def = 200},
+    {"output", "profile_times", INI_LIST, F(prof_t), .ldef = prof_def, .nldef = 5, .size = RM_LIST_MAX,
+     .count_at = offsetof(rm_scene, n_prof)},
+    {"output", "track_R", INI_LIST, F(track_R), .ldef = track_def, .nldef = 5, .size = RM_LIST_MAX,
+     .count_at = offsetof(rm_scene, n_track)},
+    {"output", "n_profile", INI_INT, F(n_profile), .def = 41},
+    {"output", "plot", INI_BOOL, F(plot), .def = 1},
+};
+#undef F
+#define NROWS ((int)(sizeof rows / sizeof rows[0]))
+
 void rm_scene_default(rm_scene *sc)
 {
     memset(sc, 0, sizeof *sc);
-    sc->R0 = 1.0;
-    sc->R1 = 2.0;
-    sc->phi0R = 0.8;
-    sc->phi1R = 0.2;
-    sc->c0 = 0.03574;
-    sc->c1 = 0.03574;
-    sc->c2 = 0.3574;
-    sc->s = 0.5;
-    sc->density = RM_DENS_GAUSS;
-    sc->lambda0 = 0.020;
-    sc->remodel = 1;
-    sc->Gamma = 1.0;
-    sc->y_ext = 0.0;
-    sc->omega0 = 45.0 * M_PI / 180.0;
-    sc->n_radial = 24;
-    sc->quad_tol = 1e-12;
-    sc->rtol = 1e-8;
-    sc->max_hoop = 10.0;
-    sc->t_end = 1000.0;
-    sc->n_out = 200;
-    const double pt[] = {0, 100, 200, 500, 1000};
-    sc->n_prof = 5;
-    for (int i = 0; i < 5; i++) sc->prof_t[i] = pt[i];
-    const double tr[] = {1.0, 1.25, 1.5, 1.75, 2.0};
-    sc->n_track = 5;
-    for (int i = 0; i < 5; i++) sc->track_R[i] = tr[i];
-    sc->n_profile = 41;
-    sc->plot = 1;
+    ini_table_defaults(rows, NROWS, sc);
 }
 
 void rm_scene_fit_profiles(rm_scene *sc)
@@ -60,39 +72,10 @@ static int check_at(const rm_scene *sc, ini_doc *doc, char *err, size_t errlen);
 
 static int read_doc(rm_scene *sc, ini_doc *doc, char *err, size_t errlen)
 {
-    static const char *const dens[] = {"gaussian", "mirrored", NULL};
-    int idx, rc;
-    double deg;
-    TRY(ini_double(doc, "geometry", "R0", &sc->R0, err, errlen));
-    TRY(ini_double(doc, "geometry", "R1", &sc->R1, err, errlen));
-    TRY(ini_double(doc, "material", "phi0R", &sc->phi0R, err, errlen));
-    TRY(ini_double(doc, "material", "phi1R", &sc->phi1R, err, errlen));
-    TRY(ini_double(doc, "material", "c0", &sc->c0, err, errlen));
-    TRY(ini_double(doc, "material", "c1", &sc->c1, err, errlen));
-    TRY(ini_double(doc, "material", "c2", &sc->c2, err, errlen));
-    TRY(ini_double(doc, "material", "s", &sc->s, err, errlen));
-    TRY(rc = ini_word(doc, "material", "density", dens, &idx, err, errlen));
-    if (rc == 1) sc->density = idx;
-    TRY(ini_double(doc, "load", "lambda0", &sc->lambda0, err, errlen));
-    TRY(ini_bool(doc, "remodelling", "remodel", &sc->remodel, err, errlen));
-    TRY(ini_double(doc, "remodelling", "Gamma", &sc->Gamma, err, errlen));
-    TRY(ini_double(doc, "remodelling", "y_ext", &sc->y_ext, err, errlen));
-    TRY(rc = ini_double(doc, "remodelling", "omega0", &deg, err, errlen));
-    if (rc == 1) sc->omega0 = deg * M_PI / 180.0;
-    TRY(ini_int(doc, "numerics", "n_radial", &sc->n_radial, err, errlen));
-    TRY(ini_double(doc, "numerics", "quad_tol", &sc->quad_tol, err, errlen));
-    TRY(ini_double(doc, "numerics", "rtol", &sc->rtol, err, errlen));
-    TRY(ini_double(doc, "numerics", "max_hoop_stretch", &sc->max_hoop, err, errlen));
-    TRY(ini_double(doc, "output", "t_end", &sc->t_end, err, errlen));
-    TRY(ini_int(doc, "output", "n_out", &sc->n_out, err, errlen));
-    int has_prof;
-    TRY(has_prof = ini_double_list(doc, "output", "profile_times", sc->prof_t, RM_LIST_MAX,
-                                   &sc->n_prof, err, errlen));
-    if (has_prof == 0) rm_scene_fit_profiles(sc);
-    TRY(ini_double_list(doc, "output", "track_R", sc->track_R, RM_LIST_MAX, &sc->n_track, err,
-                        errlen));
-    TRY(ini_int(doc, "output", "n_profile", &sc->n_profile, err, errlen));
-    TRY(ini_bool(doc, "output", "plot", &sc->plot, err, errlen));
+    int rc;
+    if (ini_table_read(rows, NROWS, NULL, doc, sc, err, errlen)) return RM_E_INPUT;
+    /* the default profile times end at t_end (a list the file gives is checked instead) */
+    if (!ini_find(doc, "output", "profile_times")) rm_scene_fit_profiles(sc);
     static const char *const secs[] = {"geometry", "material", "load", "remodelling",
                                        "numerics", "output", NULL};
     if (ini_check_unused(doc, secs, err, errlen)) return RM_E_INPUT;

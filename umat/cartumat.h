@@ -118,16 +118,47 @@ void cart_params_copy_perm(cart_params *dst, const cart_params *src);
 /* 0, or CART_E_PARAM with one line in err naming the parameter and its value. */
 int cart_params_check(const cart_params *p, char *err, size_t errlen);
 
-/* One row of the parameter table: drives INI parsing, PROPS unpacking, validation and
- * the documentation. */
+/* One row of the parameter table: it drives the defaults, the range checks, PROPS packing and
+ * unpacking, INI reading and the documentation (umat/params.c).  A row is bound to its field
+ * of cart_params by offset and size; the type says how the field is stored and read. */
+enum cart_param_type {
+    CART_PT_DOUBLE = 0,   /* double */
+    CART_PT_INT = 1,      /* int */
+    CART_PT_BOOL = 2,     /* int 0/1, INI on/off */
+    CART_PT_ENUM = 3,     /* int word0 + index of one of words (INI: the word) */
+    CART_PT_VEC3 = 4,     /* double[3], INI: 3 numbers */
+    CART_PT_BTABLE = 5,   /* the b(xi) table nb, b_xi[], b_val[] (INI 'xi:b xi:b ...') */
+    CART_PT_SLOT = 6      /* a PROPS slot with no field of its own (the packed switches) */
+};
+enum cart_props_enc {
+    CART_PE_NONE = 0,     /* not in PROPS */
+    CART_PE_PLAIN = 1,    /* the value (VEC3: three slots from props) */
+    CART_PE_BIT = 2,      /* bit `bit` of the slot, set iff the field == bit_on */
+    CART_PE_SWITCHES = 3, /* the packed slot itself: an integer sum of its rows' bits */
+    CART_PE_TOL = 4,      /* slot < 1: this tolerance */
+    CART_PE_ORDER = 5,    /* slot >= 1: this fixed order (an integer) */
+    CART_PE_BSCALE = 6    /* with depth_b on: the thesis b(xi) shape scaled to b(0) = slot */
+};
 typedef struct cart_param_info {
     const char *key;      /* INI key = umat/MODEL.md symbol */
     const char *unit;
-    const char *doc;
+    const char *doc;      /* meaning; with the evidence when the calibrated range is narrower */
     int props;            /* 1-based PROPS index, 0 if not in PROPS */
     double def, lo, hi;   /* default and admissible closed range [lo, hi] */
+    double cal_lo, cal_hi;/* calibrated range (tests/benchmarks back the accuracy there) */
+    int type;             /* enum cart_param_type */
+    size_t offset, size;  /* offsetof / sizeof the field in cart_params (SLOT: 0, 0) */
+    int enc;              /* enum cart_props_enc */
+    int bit, bit_on;      /* CART_PE_BIT: the bit, and the field value that sets it */
+    const char *const *words; /* CART_PT_ENUM: NULL-terminated words; values word0, word0+1.. */
+    int word0;
 } cart_param_info;
 const cart_param_info *cart_param_table(int *n);
+/* Parameters that are admissible (cart_params_check passes) but outside their calibrated
+ * range: the number of them, and one line per parameter in buf ('\n'-separated, may be NULL)
+ * naming the key, its value and both ranges.  For hosts and drivers to call once at set-up and
+ * print as warnings; nothing in the library prints them (umat_ does not call it). */
+int cart_params_warnings(const cart_params *p, char *buf, size_t len);
 
 /* ------------------------------------------------------------------ plan
  * Everything that depends on the parameters and the depth xi but not on F. */

@@ -10,4 +10,9 @@ const double *gauss_weights(int n);
  * N = 4, 8, 16, 32, 64, 128 (nested under doubling); NULL otherwise. */
 #define CC_NMAX 128
 const double *cc_weights(int N);
+/* cos and sin of 2 pi j / TRIG_N, j = 0..TRIG_N-1 (the phi nodes of trapezoid rules with
+ * N | TRIG_N). */
+#define TRIG_N 1920
+const double *trig_cos(void);
+const double *trig_sin(void);
 #endif

@@ -72,6 +72,14 @@ int main(void)
     }
     printf("};\n");
     printf("const double *cc_weights(int N) { int o = 0; for (int M = 4; M <= 128; M *= 2) { if (M == N) return ccw + o; o += M + 1; } return 0; }\n");
+    /* cos and sin of 2 pi j / 1920, j = 0..1919: the trapezoid rules in phi with N | 1920 nodes */
+    printf("static const double tcos[] = {\n");
+    for (int j = 0; j < 1920; j++) printf("%.21Lg,%s", cosl(2.0L * 3.14159265358979323846264338327950288L * j / 1920), j % 8 == 7 ? "\n" : "");
+    printf("};\nstatic const double tsin[] = {\n");
+    for (int j = 0; j < 1920; j++) printf("%.21Lg,%s", sinl(2.0L * 3.14159265358979323846264338327950288L * j / 1920), j % 8 == 7 ? "\n" : "");
+    printf("};\n");
+    printf("const double *trig_cos(void) { return tcos; }\n");
+    printf("const double *trig_sin(void) { return tsin; }\n");
     printf("static int off(int n) { return n * (n - 1) / 2; }\n");
     printf("const double *gauss_nodes(int n) { return (n < 1 || n > GAUSS_NMAX) ? 0 : gx + off(n); }\n");
     printf("const double *gauss_weights(int n) { return (n < 1 || n > GAUSS_NMAX) ? 0 : gw + off(n); }\n");

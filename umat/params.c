@@ -1,5 +1,8 @@
-/* params.c: the parameter table (one table drives defaults, PROPS unpacking, validation and
- * the documentation), and the checks that give one message per invalid value. */
+/* params.c: the parameter table.  One row per parameter, bound to its field of cart_params
+ * (offset, size, type), drives the defaults, the range checks, PROPS packing and unpacking
+ * (slot and encoding), INI reading (params_ini.c), the calibrated-range warnings and the
+ * documentation (`matpoint --params`, umat/README.md).  What is not one parameter's range (the
+ * cross-parameter conditions, e.g. J_crit > phi_sR) is written out in cart_params_check_keys. */
 #include "cartumat.h"
 #include "gauss.h"
 #include "internal.h"
@@ -13,7 +16,7 @@
 static const double thesis_b_xi[5] = {0.0, 0.5, 0.7, 0.9, 1.0};
 static const double thesis_b_val[5] = {8.0, 4.0, 0.0, -4.0, -8.0};
 
-/* rows of the table, in order (the checks index it directly: no string search per call) */
+/* rows of the table, in order (the cross-checks index it directly: no string search per call) */
 enum {
     P_H_A0exp,
     P_nu0,
@@ -51,43 +54,92 @@ enum {
     P_z_order,
     P_COUNT
 };
+/* PROPS unpacking reads the rows in order: a packed slot is validated before its bits, depth_b
+ * is known before the b(xi) shape is scaled, and the tolerance before the order of its slot */
+_Static_assert(P_switches < P_penalty && P_switches < P_sphere && P_depth_b < P_b_table &&
+                   P_sphere_tol < P_sphere_order,
+               "PROPS decoding order of the parameter table");
+
+static const char *const w_fibres[] = {"off", "iso", "full", NULL};
+static const char *const w_sphere[] = {"design", "meridian", NULL};
+static const char *const w_perm[] = {"const", "holmes_mow", "fibre", NULL};
+
+#define FLD(f) .offset = offsetof(cart_params, f), .size = sizeof(((cart_params *)0)->f)
+#define ADM(l, h) .lo = (l), .hi = (h), .cal_lo = (l), .cal_hi = (h)
+#define CAL(l, h, cl, ch) .lo = (l), .hi = (h), .cal_lo = (cl), .cal_hi = (ch)
+#define ROW(k, u, pr, df, d) .key = k, .unit = u, .props = pr, .def = df, .doc = d
+#define DBL(k, u, pr, df, d) ROW(k, u, pr, df, d), .type = CART_PT_DOUBLE, \
+                             .enc = (pr) ? CART_PE_PLAIN : CART_PE_NONE, FLD
+#define INT(k, pr, df, d) ROW(k, "-", pr, df, d), .type = CART_PT_INT, \
+                          .enc = (pr) ? CART_PE_PLAIN : CART_PE_NONE, FLD
+#define BIT(k, b, df, d) ROW(k, "-", 20, df, d), .type = CART_PT_BOOL, .enc = CART_PE_BIT, \
+                         .bit = (b), .bit_on = 1, ADM(0, 1), FLD
+#define ENUM(k, pr, df, w, w0, d) ROW(k, "-", pr, df, d), .type = CART_PT_ENUM, .words = w, \
+                                  .word0 = (w0), ADM(w0, w0 + sizeof w / sizeof w[0] - 2), FLD
 
 static const cart_param_info table[P_COUNT] = {
-    {"H_A0exp", "MPa", "experimental aggregate modulus of the tissue (H_A0 = H_A0exp / phi0R)", 1, 0.5, 1e-9, 1e5},
-    {"nu0", "-", "Poisson ratio of the matrix", 2, 0.1, -0.999, 0.499},
-    {"beta", "-", "Holmes-Mow exponent beta = a1 + 2 a2", 3, 1.0, 1e-6, 50.0},
-    {"E1", "MPa", "Young's modulus of collagen (for c1b by (7.49))", 4, 10.0, 0.0, 1e6},
-    {"nu1", "-", "Poisson ratio of collagen (for c1b by (7.49))", 5, 0.3, -0.999, 0.499},
-    {"c1b", "MPa", "fibre ensemble modulus; 0 = derive from E1, nu1 and E0 by (7.49)", 6, 0.0, 0.0, 1e6},
-    {"J_crit", "-", "compaction penalty active for J < J_crit; J_crit in ]phi_sR, 1]", 7, 0.6, 0.0, 1.0},
-    {"q", "-", "penalty exponent, integer >= 2", 8, 2.0, 2.0, 50.0},
-    {"r", "-", "penalty exponent in ]0, 1]", 9, 0.5, 1e-9, 1.0},
-    {"phi0R", "-", "proteoglycan volume fraction (uniform, or depth average of (7.46))", 10, 0.065 - 0.062 / 3.0, 0.0, 0.999},
-    {"phi1R", "-", "collagen volume fraction (uniform, or depth average of (7.46))", 11, 0.135 + 0.062 / 3.0, 0.0, 0.999},
-    {"b", "-", "concentration of the fibre density (7.44); with depth_b on in PROPS: b(0) of the thesis b(xi) shape", 12, 0.0, -1000.0, 1000.0},
-    {"K", "-", "axis of transverse isotropy (3 numbers; 0 0 0 = the depth axis)", 13, 0.0, -INF, INF},
-    {"depth_axis", "-", "coordinate (1, 2 or 3) that measures depth", 16, 3.0, 1.0, 3.0},
-    {"z_bone", "mm", "coordinate of the cartilage-bone interface", 17, 0.0, -INF, INF},
-    {"thickness", "mm", "cartilage thickness", 18, 1.0, 1e-12, INF},
-    {"fibres", "-", "0 off, 1 isotropic part only, 2 full (INI: off / iso / full)", 19, 2.0, 0.0, 2.0},
-    {"switches", "-", "sum of 1 compaction penalty, 2 depth composition, 4 b(xi) table, 8 baseline design rule (INI: the four keys below)", 20, 1.0, 0.0, 15.0},
-    {"penalty", "-", "INI: compaction penalty on/off (PROPS(20) bit 1)", 0, 1.0, 0.0, 1.0},
-    {"depth_comp", "-", "INI: depth profiles of composition (7.46) and alpha (7.40)-(7.43) on/off (PROPS(20) bit 2)", 0, 0.0, 0.0, 1.0},
-    {"depth_b", "-", "INI: b from b_table on/off (PROPS(20) bit 4)", 0, 0.0, 0.0, 1.0},
-    {"sphere", "-", "INI: sphere rule meridian (exact tension boundary) / design (baseline; PROPS(20) bit 8)", 0, 2.0, 1.0, 2.0},
-    {"sphere_tol", "-", "sphere rule: tolerance (< 1) choosing the order from b, or a fixed order (>= 1; INI: sphere_order)", 21, 1e-6, 1e-14, 1e7},
-    {"sphere_order", "-", "INI: fixed order instead of sphere_tol: Gauss points per piece (meridian) or points N (design); 0 = from sphere_tol", 0, 0.0, 0.0, 1e7},
-    {"xi", "-", "depth of the point for single-point drivers (hosts compute it from coordinates)", 0, 0.5, 0.0, 1.0},
-    {"b_table", "-", "b(xi) table 'xi:b xi:b ...' used when depth_b = on (default: thesis Fig. 7.4 reading)", 0, 0.0, -1000.0, 1000.0},
-    {"perm_model", "-", "permeability model: const / holmes_mow / fibre (hook and UMATHT PROPS(1): 0 / 1 / 2)", 0, 2.0, 0.0, 2.0},
-    {"k0R", "mm^4/(N s)", "reference permeability k_0R,hom", 0, 0.001, 1e-30, 1e10},
-    {"M", "-", "Holmes-Mow exponent M of k_0(J) (7.25)", 0, 4.638, 0.0, 100.0},
-    {"kappa", "-", "Holmes-Mow exponent kappa of k_0(J) (7.25)", 0, 0.0848, 0.0, 100.0},
-    {"depth_k", "-", "depth-dependent k_0R(xi) of (7.50)-(7.51)", 0, 0.0, 0.0, 1.0},
-    {"e_Rhom", "-", "homogeneous void ratio e_R,hom of (7.50)", 0, 4.0, 1e-9, 1e6},
-    {"z_tol", "-", "tolerance of the structure integral z(C) (6.38)", 0, 1e-10, 1e-15, 0.5},
-    {"z_order", "-", "Gauss points in Theta for z(C); 0 = from z_tol", 0, 0.0, 0.0, 64},
+    {DBL("H_A0exp", "MPa", 1, 0.5, "experimental aggregate modulus of the tissue (H_A0 = H_A0exp / phi0R)")(H_A0exp), ADM(1e-9, 1e5)},
+    {DBL("nu0", "-", 2, 0.1, "Poisson ratio of the matrix")(nu0), ADM(-0.999, 0.499)},
+    {DBL("beta", "-", 3, 1.0, "Holmes-Mow exponent beta = a1 + 2 a2")(beta), ADM(1e-6, 50.0)},
+    {DBL("E1", "MPa", 4, 10.0, "Young's modulus of collagen (for c1b by (7.49))")(E1), ADM(0.0, 1e6)},
+    {DBL("nu1", "-", 5, 0.3, "Poisson ratio of collagen (for c1b by (7.49))")(nu1), ADM(-0.999, 0.499)},
+    {DBL("c1b", "MPa", 6, 0.0, "fibre ensemble modulus; 0 = derive from E1, nu1 and E0 by (7.49)")(c1b), ADM(0.0, 1e6)},
+    {DBL("J_crit", "-", 7, 0.6, "compaction penalty active for J < J_crit; J_crit in ]phi_sR, 1]")(J_crit), ADM(0.0, 1.0)},
+    {DBL("q", "-", 8, 2.0, "penalty exponent, integer >= 2")(q), ADM(2.0, 50.0)},
+    {DBL("r", "-", 9, 0.5, "penalty exponent in ]0, 1]")(r), ADM(1e-9, 1.0)},
+    {DBL("phi0R", "-", 10, 0.065 - 0.062 / 3.0, "proteoglycan volume fraction (uniform, or depth average of (7.46))")(phi0R), ADM(0.0, 0.999)},
+    {DBL("phi1R", "-", 11, 0.135 + 0.062 / 3.0, "collagen volume fraction (uniform, or depth average of (7.46))")(phi1R), ADM(0.0, 0.999)},
+    {DBL("b", "-", 12, 0.0, "concentration of the fibre density (7.44); with depth_b on in PROPS: b(0) of the thesis "
+         "b(xi) shape. Calibrated b in [-50, 50]: the FD checks of stress and tangents (240 F) and the sphere "
+         "tolerance calibration (bench_sphere --calibrate) cover b in [-50, 50]; beyond, only finiteness "
+         "is tested (b = +-200)")(b), CAL(-1000.0, 1000.0, -50.0, 50.0)},
+    {ROW("K", "-", 13, 0.0, "axis of transverse isotropy (3 numbers; 0 0 0 = the depth axis)"), .type = CART_PT_VEC3,
+     .enc = CART_PE_PLAIN, FLD(K), ADM(-INF, INF)},
+    {INT("depth_axis", 16, 3.0, "coordinate (1, 2 or 3) that measures depth")(depth_axis), ADM(1.0, 3.0)},
+    {DBL("z_bone", "mm", 17, 0.0, "coordinate of the cartilage-bone interface")(z_bone), ADM(-INF, INF)},
+    {DBL("thickness", "mm", 18, 1.0, "cartilage thickness")(thickness), ADM(1e-12, INF)},
+    {ENUM("fibres", 19, 2.0, w_fibres, 0, "0 off, 1 isotropic part only, 2 full (INI: off / iso / full)")(fibres),
+     .enc = CART_PE_PLAIN},
+    {ROW("switches", "-", 20, 1.0, "sum of 1 compaction penalty, 2 depth composition, 4 b(xi) table, 8 baseline "
+         "design rule (INI: the four keys below)"), .type = CART_PT_SLOT, .enc = CART_PE_SWITCHES, ADM(0.0, 15.0)},
+    {BIT("penalty", 1, 1.0, "INI: compaction penalty on/off (PROPS(20) bit 1)")(penalty)},
+    {BIT("depth_comp", 2, 0.0, "INI: depth profiles of composition (7.46) and alpha (7.40)-(7.43) on/off (PROPS(20) bit 2)")(depth_comp)},
+    {BIT("depth_b", 4, 0.0, "INI: b from b_table on/off (PROPS(20) bit 4)")(depth_b)},
+    {ENUM("sphere", 20, 2.0, w_sphere, CART_SPHERE_DESIGN, "INI: sphere rule meridian (exact tension boundary) / design "
+          "(baseline; PROPS(20) bit 8)")(sphere), .enc = CART_PE_BIT, .bit = 8, .bit_on = CART_SPHERE_DESIGN},
+    {ROW("sphere_tol", "-", 21, 1e-6, "sphere rule: tolerance (< 1) choosing the order from b, or a fixed order (>= 1; "
+         "INI: sphere_order). Calibrated [1e-10, 1e-4]: bench_sphere --calibrate checks the guarantee at 1e-4, "
+         "1e-6, 1e-8, 1e-10 (test_sphere at 1e-6, 1e-9)"), .type = CART_PT_DOUBLE, FLD(sphere_tol), .enc = CART_PE_TOL,
+     CAL(1e-14, 1e7, 1e-10, 1e-4)},
+    {ROW("sphere_order", "-", 21, 0.0, "INI: fixed order instead of sphere_tol: Gauss points per piece (meridian) or points "
+         "N (design); 0 = from sphere_tol"), .type = CART_PT_INT, FLD(sphere_order), .enc = CART_PE_ORDER, ADM(0.0, 1e7)},
+    {DBL("xi", "-", 0, 0.5, "depth of the point for single-point drivers (hosts compute it from coordinates)")(xi), ADM(0.0, 1.0)},
+    {ROW("b_table", "-", 12, 0.0, "b(xi) table 'xi:b xi:b ...' used when depth_b = on (default: thesis Fig. 7.4 reading; "
+         "PROPS: that shape scaled to b(0) = PROPS(12)). Calibrated b in [-50, 50], as b"),
+     .type = CART_PT_BTABLE, .enc = CART_PE_BSCALE, .offset = offsetof(cart_params, nb),
+     .size = offsetof(cart_params, b_val) + sizeof(((cart_params *)0)->b_val) - offsetof(cart_params, nb),
+     CAL(-1000.0, 1000.0, -50.0, 50.0)},
+    {ENUM("perm_model", 0, 2.0, w_perm, 0, "permeability model: const / holmes_mow / fibre (hook and UMATHT PROPS(1): "
+          "0 / 1 / 2)")(perm_model), .enc = CART_PE_NONE},
+    {DBL("k0R", "mm^4/(N s)", 0, 0.001, "reference permeability k_0R,hom")(k0R), ADM(1e-30, 1e10)},
+    {DBL("M", "-", 0, 4.638, "Holmes-Mow exponent M of k_0(J) (7.25)")(perm_M), ADM(0.0, 100.0)},
+    {DBL("kappa", "-", 0, 0.0848, "Holmes-Mow exponent kappa of k_0(J) (7.25)")(kappa), ADM(0.0, 100.0)},
+    {ROW("depth_k", "-", 0, 0.0, "depth-dependent k_0R(xi) of (7.50)-(7.51)"), .type = CART_PT_BOOL,
+     .enc = CART_PE_NONE, FLD(depth_k), ADM(0.0, 1.0)},
+    {DBL("e_Rhom", "-", 0, 4.0, "homogeneous void ratio e_R,hom of (7.50)")(e_Rhom), ADM(1e-9, 1e6)},
+    {DBL("z_tol", "-", 0, 1e-10, "tolerance of the structure integral z(C) (6.38). Calibrated [1e-12, 1e-6]: the "
+         "values the tests and scenes run (FD checks 1e-12, default 1e-10, hard cases 1e-8, scenes 1e-6)")(z_tol),
+     CAL(1e-15, 0.5, 1e-12, 1e-6)},
+    {INT("z_order", 0, 0.0, "Gauss points in Theta for z(C); 0 = from z_tol")(z_order), ADM(0.0, 64.0)},
 };
+#undef FLD
+#undef ADM
+#undef CAL
+#undef ROW
+#undef DBL
+#undef INT
+#undef BIT
+#undef ENUM
 
 _Static_assert(sizeof table / sizeof table[0] == P_COUNT, "parameter table and its row enum differ");
 
@@ -97,44 +149,30 @@ const cart_param_info *cart_param_table(int *n)
     return table;
 }
 
+#define FIELD(T, t, p) ((T *)(void *)((char *)(p) + (t)->offset))
+#define CFIELD(T, t, p) ((const T *)(const void *)((const char *)(p) + (t)->offset))
+
 void cart_params_default(cart_params *p)
 {
     memset(p, 0, sizeof *p);
-    p->H_A0exp = table[P_H_A0exp].def;
-    p->nu0 = table[P_nu0].def;
-    p->beta = table[P_beta].def;
-    p->E1 = table[P_E1].def;
-    p->nu1 = table[P_nu1].def;
-    p->c1b = table[P_c1b].def;
-    p->J_crit = table[P_J_crit].def;
-    p->q = table[P_q].def;
-    p->r = table[P_r].def;
-    p->phi0R = table[P_phi0R].def;
-    p->phi1R = table[P_phi1R].def;
-    p->b = table[P_b].def;
-    p->K[0] = p->K[1] = p->K[2] = 0.0;
-    p->nb = 5;
-    memcpy(p->b_xi, thesis_b_xi, sizeof thesis_b_xi);
-    memcpy(p->b_val, thesis_b_val, sizeof thesis_b_val);
-    p->depth_axis = 3;
-    p->z_bone = 0.0;
-    p->thickness = 1.0;
-    p->xi = 0.5;
-    p->fibres = CART_FIBRES_FULL;
-    p->penalty = 1;
-    p->depth_comp = 0;
-    p->depth_b = 0;
-    p->sphere = CART_SPHERE_MERIDIAN;
-    p->sphere_tol = 1e-6;
-    p->sphere_order = 0;
-    p->perm_model = CART_PERM_FIBRE;
-    p->k0R = table[P_k0R].def;
-    p->perm_M = table[P_M].def;
-    p->kappa = table[P_kappa].def;
-    p->depth_k = 0;
-    p->e_Rhom = table[P_e_Rhom].def;
-    p->z_tol = table[P_z_tol].def;
-    p->z_order = 0;
+    for (int i = 0; i < P_COUNT; i++) {
+        const cart_param_info *t = &table[i];
+        switch (t->type) {
+        case CART_PT_DOUBLE: *FIELD(double, t, p) = t->def; break;
+        case CART_PT_INT:
+        case CART_PT_BOOL:
+        case CART_PT_ENUM: *FIELD(int, t, p) = (int)t->def; break;
+        case CART_PT_VEC3:
+            for (int k = 0; k < 3; k++) FIELD(double, t, p)[k] = t->def;
+            break;
+        case CART_PT_BTABLE:
+            p->nb = 5;
+            memcpy(p->b_xi, thesis_b_xi, sizeof thesis_b_xi);
+            memcpy(p->b_val, thesis_b_val, sizeof thesis_b_val);
+            break;
+        default: break;
+        }
+    }
 }
 
 void cart_params_copy_perm(cart_params *dst, const cart_params *src)
@@ -156,18 +194,77 @@ void cart_params_copy_perm(cart_params *dst, const cart_params *src)
         return CART_E_PARAM;                             \
     } while (0)
 
+/* " (PROPS(n))" for a row read from a slot of its own, else "" */
+static void props_tag(const cart_param_info *t, int k, char *buf, size_t len)
+{
+    buf[0] = 0;
+    if (t->props && t->enc != CART_PE_BSCALE) snprintf(buf, len, " (PROPS(%d))", t->props + k);
+}
+
+/* The message of a value v that row t does not admit (k: component of a VEC3). */
+static int reject(const cart_param_info *t, int k, double v, char *err, size_t errlen)
+{
+    char pt[24];
+    props_tag(t, k, pt, sizeof pt);
+    if (t->type == CART_PT_ENUM || t->type == CART_PT_BOOL) {
+        static const char *const onoff[] = {"off", "on", NULL};
+        const char *const *w = t->type == CART_PT_BOOL ? onoff : t->words;
+        int n = 0;
+        while (w[n]) n++;
+        char list[160] = "";
+        size_t used = 0;
+        for (int i = 0; i < n && used < sizeof list; i++)
+            used += (size_t)snprintf(list + used, sizeof list - used, "%s%d (%s)",
+                                     i == 0 ? "" : i == n - 1 ? " or " : ", ", t->word0 + i, w[i]);
+        FAIL("parameter %s%s = %.17g must be %s", t->key, pt, v, list);
+    }
+    if (isinf(t->lo) && isinf(t->hi)) FAIL("parameter %s%s = %.17g is not finite", t->key, pt, v);
+    if (t->type == CART_PT_INT && isfinite(v) && v != floor(v))
+        FAIL("parameter %s%s = %.17g must be an integer in [%g, %g]", t->key, pt, v, t->lo, t->hi);
+    FAIL("parameter %s%s = %.17g is outside its admissible range [%g, %g] %s", t->key, pt, v, t->lo,
+         t->hi, t->unit);
+}
+
+static int admissible(const cart_param_info *t, double v)
+{
+    return isfinite(v) && v >= t->lo && v <= t->hi &&
+           (t->type == CART_PT_DOUBLE || t->type == CART_PT_VEC3 || t->type == CART_PT_BTABLE ||
+            v == floor(v));
+}
+
 static int range(int row, double v, char *err, size_t errlen)
 {
-    const cart_param_info *t = &table[row];
-    const char *key = t->key;
-    if (!isfinite(v) || v < t->lo || v > t->hi) {
-        if (t->props)
-            FAIL("parameter %s (PROPS(%d)) = %.17g is outside its admissible range [%g, %g] %s",
-                 key, t->props, v, t->lo, t->hi, t->unit);
-        FAIL("parameter %s = %.17g is outside its admissible range [%g, %g] %s", key, v, t->lo,
-             t->hi, t->unit);
+    return admissible(&table[row], v) ? 0 : reject(&table[row], 0, v, err, errlen);
+}
+
+/* The single-row checks of row i: its admissible range (and, for the b(xi) table in use, its
+ * shape). */
+static int check_row(int i, const cart_params *p, char *err, size_t errlen)
+{
+    const cart_param_info *t = &table[i];
+    switch (t->type) {
+    case CART_PT_DOUBLE: return range(i, *CFIELD(double, t, p), err, errlen);
+    case CART_PT_INT:
+    case CART_PT_BOOL:
+    case CART_PT_ENUM: return range(i, (double)*CFIELD(int, t, p), err, errlen);
+    case CART_PT_VEC3:
+        for (int k = 0; k < 3; k++) {
+            double v = CFIELD(double, t, p)[k];
+            if (!admissible(t, v)) return reject(t, k, v, err, errlen);
+        }
+        return 0;
+    case CART_PT_BTABLE:
+        if (!p->depth_b) return 0;
+        if (p->nb < 1 || p->nb > CART_BTAB_MAX)
+            FAIL("parameter b_table has %d points, needs 1 to %d", p->nb, CART_BTAB_MAX);
+        for (int k = 0; k < p->nb; k++) {
+            if (!(p->b_xi[k] >= 0.0 && p->b_xi[k] <= 1.0) || (k && p->b_xi[k] <= p->b_xi[k - 1]))
+                FAIL("parameter b_table: xi = %g at point %d must increase within [0, 1]", p->b_xi[k], k + 1);
+            if (!admissible(t, p->b_val[k])) return reject(t, 0, p->b_val[k], err, errlen);
+        }
+        return 0;
+    default: return 0;
     }
-    return 0;
 }
 
 /* Shapes of the composition profiles (7.46) and their depth averages. */
@@ -219,32 +316,19 @@ static const char *derived_constants(const cart_params *p, double phis_min, doub
     return NULL;
 }
 
-/* The checks.  *keys receives the INI key(s) at fault, space-separated, most likely first
- * (a combined condition names every key it reads), so that an INI reader can point at the line
- * the user wrote. */
+/* The checks: every row's range (the table), then the conditions between parameters, written
+ * out.  *keys receives the INI key(s) at fault, space-separated, most likely first (a combined
+ * condition names every key it reads), so that an INI reader can point at the line the user
+ * wrote. */
 int cart_params_check_keys(const cart_params *p, const char **keys, char *err, size_t errlen)
 {
     int rc;
     const char *keys_dummy;
     if (!keys) keys = &keys_dummy;
     *keys = "";
-#define R(k, v) if ((*keys = table[k].key, rc = range(k, v, err, errlen))) return rc
+    for (int i = 0; i < P_COUNT; i++)
+        if ((*keys = table[i].key, rc = check_row(i, p, err, errlen))) return rc;
 #define FAILK(k, ...) do { *keys = (k); FAIL(__VA_ARGS__); } while (0)
-    R(P_H_A0exp, p->H_A0exp);
-    R(P_nu0, p->nu0);
-    R(P_beta, p->beta);
-    R(P_E1, p->E1);
-    R(P_nu1, p->nu1);
-    R(P_c1b, p->c1b);
-    R(P_J_crit, p->J_crit);
-    R(P_q, p->q);
-    R(P_r, p->r);
-    R(P_phi0R, p->phi0R);
-    R(P_phi1R, p->phi1R);
-    R(P_b, p->b);
-    R(P_thickness, p->thickness);
-    R(P_xi, p->xi);
-    R(P_sphere_tol, p->sphere_tol);
     /* the field is a tolerance; a fixed order is sphere_order (PROPS(21) >= 1 sets that) */
     if (p->sphere_tol >= 1.0)
         FAILK("sphere_tol", "parameter sphere_tol = %.17g must be a tolerance < 1 (a fixed order "
@@ -254,21 +338,9 @@ int cart_params_check_keys(const cart_params *p, const char **keys, char *err, s
         FAILK("phi0R", "parameter phi0R (PROPS(10)) = %.17g must be > 0 (it normalises H_A0exp)", p->phi0R);
     if (p->phi0R + p->phi1R >= 1.0)
         FAILK("phi1R phi0R", "parameters phi0R + phi1R = %.17g must be < 1 (no fluid left)", p->phi0R + p->phi1R);
-    for (int k = 0; k < 3; k++)
-        if (!isfinite(p->K[k])) FAILK("K", "parameter K (PROPS(%d)) = %.17g is not finite", 13 + k, p->K[k]);
-    if (p->depth_axis < 1 || p->depth_axis > 3)
-        FAILK("depth_axis", "parameter depth_axis (PROPS(16)) = %d must be 1, 2 or 3", p->depth_axis);
-    if (!isfinite(p->z_bone)) FAILK("z_bone", "parameter z_bone (PROPS(17)) = %.17g is not finite", p->z_bone);
-    if (p->fibres < 0 || p->fibres > 2)
-        FAILK("fibres", "parameter fibres (PROPS(19)) = %d must be 0 (off), 1 (iso) or 2 (full)", p->fibres);
-    if (p->sphere != CART_SPHERE_MERIDIAN && p->sphere != CART_SPHERE_DESIGN)
-        FAILK("sphere", "parameter sphere = %d must be %d (meridian) or %d (design)", p->sphere,
-             CART_SPHERE_MERIDIAN, CART_SPHERE_DESIGN);
-    if (p->sphere_order < 0 ||
-        (p->sphere == CART_SPHERE_MERIDIAN && p->sphere_order > GAUSS_NMAX) ||
-        p->sphere_order > 10000000)
+    if (p->sphere == CART_SPHERE_MERIDIAN && p->sphere_order > GAUSS_NMAX)
         FAILK("sphere_order sphere", "parameter sphere_order = %d is outside [0, %d]", p->sphere_order,
-             p->sphere == CART_SPHERE_MERIDIAN ? GAUSS_NMAX : 10000000);
+              GAUSS_NMAX);
     /* phi_sR over the depth range, for J_crit */
     double phis_max = p->phi0R + p->phi1R, phis_min = phis_max;
     if (p->depth_comp) {
@@ -310,27 +382,6 @@ int cart_params_check_keys(const cart_params *p, const char **keys, char *err, s
             FAILK("E1 nu1 c1b H_A0exp nu0 phi0R", "parameter c1b derived by (7.49) from E1 = %g MPa, nu1 = %g is negative (%g MPa): "
                  "raise E1 or set c1b (PROPS(6)) directly", p->E1, p->nu1, c);
     }
-    if (p->depth_b) {
-        if (p->nb < 1 || p->nb > CART_BTAB_MAX)
-            FAILK("b_table", "parameter b_table has %d points, needs 1 to %d", p->nb, CART_BTAB_MAX);
-        for (int i = 0; i < p->nb; i++) {
-            if (!(p->b_xi[i] >= 0.0 && p->b_xi[i] <= 1.0) || (i && p->b_xi[i] <= p->b_xi[i - 1]))
-                FAILK("b_table", "parameter b_table: xi = %g at point %d must increase within [0, 1]",
-                     p->b_xi[i], i + 1);
-            *keys = "b_table";
-            if ((rc = range(P_b_table, p->b_val[i], err, errlen))) return rc;
-        }
-    }
-    if (p->perm_model < 0 || p->perm_model > 2)
-        FAILK("perm_model", "parameter perm_model = %d must be 0 (const), 1 (holmes_mow) or 2 (fibre)", p->perm_model);
-    R(P_k0R, p->k0R);
-    R(P_M, p->perm_M);
-    R(P_kappa, p->kappa);
-    R(P_e_Rhom, p->e_Rhom);
-    R(P_z_tol, p->z_tol);
-    if (p->z_order < 0 || p->z_order > 64)
-        FAILK("z_order", "parameter z_order = %d is outside [0, 64]", p->z_order);
-#undef R
 #undef FAILK
     return CART_OK;
 }
@@ -340,8 +391,117 @@ int cart_params_check(const cart_params *p, char *err, size_t errlen)
     return cart_params_check_keys(p, NULL, err, errlen);
 }
 
+/* ---------------------------------------------------------------- calibrated ranges */
+/* a row whose value the other parameters make unused (no warning about it) */
+static int row_unused(int i, const cart_params *p)
+{
+    switch (i) {
+    case P_b: return p->depth_b;
+    case P_b_table: return !p->depth_b;
+    case P_sphere_tol: return p->sphere_order != 0;
+    case P_z_tol: return p->z_order != 0 || p->perm_model != CART_PERM_FIBRE;
+    default: return 0;
+    }
+}
+
+int cart_params_warnings(const cart_params *p, char *buf, size_t len)
+{
+    int n = 0;
+    size_t used = 0;
+    if (buf && len) buf[0] = 0;
+    for (int i = 0; i < P_COUNT; i++) {
+        const cart_param_info *t = &table[i];
+        if (row_unused(i, p) || (t->cal_lo == t->lo && t->cal_hi == t->hi)) continue;
+        double v[CART_BTAB_MAX];
+        int nv = 0;
+        if (t->type == CART_PT_DOUBLE) v[nv++] = *CFIELD(double, t, p);
+        else if (t->type == CART_PT_INT || t->type == CART_PT_ENUM) v[nv++] = *CFIELD(int, t, p);
+        else if (t->type == CART_PT_VEC3) for (int k = 0; k < 3; k++) v[nv++] = CFIELD(double, t, p)[k];
+        else if (t->type == CART_PT_BTABLE) for (int k = 0; k < p->nb && k < CART_BTAB_MAX; k++) v[nv++] = p->b_val[k];
+        for (int k = 0; k < nv; k++) {
+            if (!admissible(t, v[k]) || (v[k] >= t->cal_lo && v[k] <= t->cal_hi)) continue;
+            if (buf && len > used) {
+                int w = snprintf(buf + used, len - used,
+                                 "%sparameter %s = %.17g is outside its calibrated range [%g, %g] "
+                                 "(admissible [%g, %g]): accuracy is not tested there",
+                                 n ? "\n" : "", t->key, v[k], t->cal_lo, t->cal_hi, t->lo, t->hi);
+                used += w > 0 ? (size_t)w : 0;
+            }
+            n++;
+            break;   /* one line per parameter */
+        }
+    }
+    return n;
+}
+
 /* ---------------------------------------------------------------- PROPS */
 #define NPROPS_CART 21
+
+/* the README name of a slot: the first row bound to it */
+static const char *slot_key(int props)
+{
+    for (int i = 0; i < P_COUNT; i++)
+        if (table[i].props == props) return table[i].key;
+    return "?";
+}
+
+static int unpack_row(const cart_param_info *t, cart_params *p, const double *props, char *err,
+                      size_t errlen)
+{
+    double v = props[t->props - 1];
+    switch (t->enc) {
+    case CART_PE_PLAIN:
+        if (t->type == CART_PT_DOUBLE) *FIELD(double, t, p) = v;
+        else if (t->type == CART_PT_VEC3)
+            for (int k = 0; k < 3; k++) FIELD(double, t, p)[k] = props[t->props - 1 + k];
+        else if (!admissible(t, v)) return reject(t, 0, v, err, errlen);
+        else *FIELD(int, t, p) = (int)v;
+        return 0;
+    case CART_PE_SWITCHES:
+        if (!admissible(t, v) || v != floor(v)) {
+            char bits[64] = "";
+            size_t used = 0;
+            for (int i = 0; i < P_COUNT && used < sizeof bits; i++)
+                if (table[i].props == t->props && table[i].enc == CART_PE_BIT)
+                    used += (size_t)snprintf(bits + used, sizeof bits - used, "%s%d", used ? ", " : "",
+                                             table[i].bit);
+            FAIL("parameter %s (PROPS(%d)) = %g must be an integer sum of %s", t->key, t->props, v, bits);
+        }
+        return 0;
+    case CART_PE_BIT: {
+        int on = ((int)v & t->bit) != 0;
+        *FIELD(int, t, p) = on ? t->bit_on : t->bit_on == (int)t->lo ? (int)t->hi : (int)t->lo;
+        return 0;
+    }
+    case CART_PE_TOL:
+        if (!(v > 0.0))
+            FAIL("parameter %s (PROPS(%d)) = %g must be a tolerance in ]0, 1[ or an order >= 1",
+                 t->key, t->props, v);
+        if (v < 1.0) *FIELD(double, t, p) = v;
+        return 0;
+    case CART_PE_ORDER:
+        if (v < 1.0) {
+            *FIELD(int, t, p) = 0;
+            return 0;
+        }
+        if (v != floor(v) || v > t->hi)
+            FAIL("parameter %s (PROPS(%d)) = %g: an order (%s) must be an integer in [1, %g]",
+                 slot_key(t->props), t->props, v, t->key, t->hi);
+        *FIELD(int, t, p) = (int)v;
+        return 0;
+    case CART_PE_BSCALE:
+        if (p->depth_b) {
+            /* compact table: the thesis b(xi) shape scaled so that b(0) = the slot */
+            p->nb = 5;
+            for (int i = 0; i < 5; i++) {
+                p->b_xi[i] = thesis_b_xi[i];
+                p->b_val[i] = thesis_b_val[i] * v / 8.0;
+            }
+        }
+        return 0;
+    default: return 0;
+    }
+}
 
 int cart_params_from_props(cart_params *p, const double *props, int nprops, char *err,
                            size_t errlen)
@@ -352,78 +512,58 @@ int cart_params_from_props(cart_params *p, const double *props, int nprops, char
              nprops, NPROPS_CART);
     for (int i = 0; i < nprops; i++)
         if (!isfinite(props[i])) FAIL("PROPS(%d) = %g is not finite", i + 1, props[i]);
-    p->H_A0exp = props[0];
-    p->nu0 = props[1];
-    p->beta = props[2];
-    p->E1 = props[3];
-    p->nu1 = props[4];
-    p->c1b = props[5];
-    p->J_crit = props[6];
-    p->q = props[7];
-    p->r = props[8];
-    p->phi0R = props[9];
-    p->phi1R = props[10];
-    p->b = props[11];
-    p->K[0] = props[12];
-    p->K[1] = props[13];
-    p->K[2] = props[14];
-    if (props[15] != floor(props[15]) || props[15] < 1 || props[15] > 3)
-        FAIL("parameter depth_axis (PROPS(16)) = %g must be 1, 2 or 3", props[15]);
-    p->depth_axis = (int)props[15];
-    p->z_bone = props[16];
-    p->thickness = props[17];
-    if (props[18] != 0 && props[18] != 1 && props[18] != 2)
-        FAIL("parameter fibres (PROPS(19)) = %g must be 0 (off), 1 (iso) or 2 (full)", props[18]);
-    p->fibres = (int)props[18];
-    if (props[19] != floor(props[19]) || props[19] < 0 || props[19] > 15)
-        FAIL("parameter switches (PROPS(20)) = %g must be an integer sum of 1, 2, 4, 8", props[19]);
-    int sw = (int)props[19];
-    p->penalty = (sw & 1) != 0;
-    p->depth_comp = (sw & 2) != 0;
-    p->depth_b = (sw & 4) != 0;
-    p->sphere = (sw & 8) ? CART_SPHERE_DESIGN : CART_SPHERE_MERIDIAN;
-    double t = props[20];
-    if (!(t > 0.0))
-        FAIL("parameter sphere_tol (PROPS(21)) = %g must be a tolerance in ]0, 1[ or an order >= 1", t);
-    if (t < 1.0) {
-        p->sphere_tol = t;
-        p->sphere_order = 0;
-    } else {
-        if (t != floor(t) || t > 1e7) FAIL("parameter sphere_tol (PROPS(21)) = %g: an order must be an integer", t);
-        p->sphere_order = (int)t;
-    }
-    if (p->depth_b) {
-        /* compact table: the thesis b(xi) shape scaled so that b(0) = PROPS(12) */
-        p->nb = 5;
-        for (int i = 0; i < 5; i++) {
-            p->b_xi[i] = thesis_b_xi[i];
-            p->b_val[i] = thesis_b_val[i] * p->b / 8.0;
-        }
+    for (int i = 0; i < P_COUNT; i++) {
+        if (table[i].enc == CART_PE_NONE) continue;
+        int rc = unpack_row(&table[i], p, props, err, errlen);
+        if (rc) return rc;
     }
     return cart_params_check(p, err, errlen);
+}
+
+static int pack_row(const cart_param_info *t, const cart_params *p, double *v, char *err, size_t errlen)
+{
+    double *slot = &v[t->props - 1];
+    switch (t->enc) {
+    case CART_PE_PLAIN:
+        if (t->type == CART_PT_DOUBLE) *slot = *CFIELD(double, t, p);
+        else if (t->type == CART_PT_VEC3)
+            for (int k = 0; k < 3; k++) slot[k] = CFIELD(double, t, p)[k];
+        else *slot = (double)*CFIELD(int, t, p);
+        return 0;
+    case CART_PE_BIT:
+        if (*CFIELD(int, t, p) == t->bit_on) *slot += t->bit;
+        return 0;
+    case CART_PE_TOL:
+        if (p->sphere_order == 0 && *CFIELD(double, t, p) >= 1.0)
+            FAIL("parameter %s = %g: PROPS(%d) reads values >= 1 as an order", t->key,
+                 *CFIELD(double, t, p), t->props);
+        *slot = *CFIELD(double, t, p);
+        return 0;
+    case CART_PE_ORDER:
+        if (*CFIELD(int, t, p)) *slot = (double)*CFIELD(int, t, p);
+        return 0;
+    case CART_PE_BSCALE: {
+        if (!p->depth_b) return 0;
+        /* only the thesis b(xi) shape, scaled by b(0), fits in PROPS */
+        int same = p->nb == 5;
+        for (int i = 0; same && i < 5; i++)
+            same = p->b_xi[i] == thesis_b_xi[i] &&
+                   fabs(p->b_val[i] - thesis_b_val[i] * p->b_val[0] / 8.0) <= 1e-12 * (1 + fabs(p->b_val[0]));
+        if (!same) FAIL("parameter b_table: only the thesis b(xi) shape scaled by b(0) fits in PROPS");
+        *slot = p->b_val[0];
+        return 0;
+    }
+    default: return 0;
+    }
 }
 
 int cart_params_to_props(const cart_params *p, double props[21], char *err, size_t errlen)
 {
     int rc = cart_params_check(p, err, errlen);
     if (rc) return rc;
-    if (p->depth_b) {
-        /* only the thesis b(xi) shape, scaled by b(0), fits in PROPS */
-        int same = p->nb == 5;
-        for (int i = 0; same && i < 5; i++)
-            same = p->b_xi[i] == thesis_b_xi[i] &&
-                   fabs(p->b_val[i] - thesis_b_val[i] * p->b_val[0] / 8.0) <= 1e-12 * (1 + fabs(p->b_val[0]));
-        if (!same)
-            FAIL("parameter b_table: only the thesis b(xi) shape scaled by b(0) fits in PROPS");
-    }
-    double v[21] = {p->H_A0exp, p->nu0, p->beta, p->E1, p->nu1, p->c1b, p->J_crit, p->q, p->r,
-                    p->phi0R, p->phi1R, p->depth_b ? p->b_val[0] : p->b, p->K[0], p->K[1], p->K[2],
-                    (double)p->depth_axis, p->z_bone, p->thickness, (double)p->fibres,
-                    (double)((p->penalty ? 1 : 0) + (p->depth_comp ? 2 : 0) + (p->depth_b ? 4 : 0) +
-                             (p->sphere == CART_SPHERE_DESIGN ? 8 : 0)),
-                    p->sphere_order ? (double)p->sphere_order : p->sphere_tol};
-    if (p->sphere_order == 0 && p->sphere_tol >= 1.0)
-        FAIL("parameter sphere_tol = %g: PROPS(21) reads values >= 1 as an order", p->sphere_tol);
+    double v[NPROPS_CART] = {0};
+    for (int i = 0; i < P_COUNT; i++)
+        if (table[i].enc != CART_PE_NONE && (rc = pack_row(&table[i], p, v, err, errlen))) return rc;
     memcpy(props, v, sizeof v);
     return CART_OK;
 }

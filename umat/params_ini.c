@@ -1,7 +1,9 @@
-/* params_ini.c: material parameters from an INI section whose keys are umat/MODEL.md's symbols
- * (the table in params.c).  Every malformed or unknown key is reported as file:line: key. */
+/* params_ini.c: material parameters from an INI section whose keys are umat/MODEL.md's symbols:
+ * one loop over the parameter table of params.c (each row's key, type and field).  Every
+ * malformed or unknown key is reported as file:line: key. */
 #include "cartumat.h"
 #include "ini.h"
+#include "ini_table.h"
 #include "internal.h"
 #include "params_ini.h"
 #include <stdio.h>
@@ -45,54 +47,33 @@ static int read_btable(cart_params *p, ini_doc *doc, const char *sec, char *err,
     return 1;
 }
 
+/* One row of the table from the section: 1 found, 0 absent, -1 malformed (message in err). */
+static int read_param_row(const cart_param_info *t, cart_params *p, ini_doc *doc, const char *sec,
+                          char *err, size_t errlen)
+{
+    static const int as_ini[] = {[CART_PT_DOUBLE] = INI_DOUBLE, [CART_PT_INT] = INI_INT,
+                                 [CART_PT_BOOL] = INI_BOOL, [CART_PT_ENUM] = INI_WORD};
+    void *f = (char *)p + t->offset;
+    switch (t->type) {
+    case CART_PT_VEC3: return ini_doubles(doc, sec, t->key, (double *)f, 3, err, errlen);
+    case CART_PT_BTABLE: return read_btable(p, doc, sec, err, errlen);
+    case CART_PT_SLOT: return 0;   /* a PROPS slot only (switches): not an INI key */
+    default:
+        return ini_field(doc, sec, t->key, as_ini[t->type], f, 0, t->words, t->word0, err, errlen);
+    }
+}
+
 int cart_params_from_ini_doc(cart_params *p, ini_doc *doc, const char *sec, char *err, size_t errlen)
 {
-    static const char *const fibres[] = {"off", "iso", "full", NULL};
-    static const char *const sphere[] = {"design", "meridian", NULL};
-    static const char *const perm[] = {"const", "holmes_mow", "fibre", NULL};
+    int n, has_b = 0, has_tab = 0;
+    const cart_param_info *t = cart_param_table(&n);
     cart_params_default(p);
-    TRY(ini_double(doc, sec, "H_A0exp", &p->H_A0exp, err, errlen));
-    TRY(ini_double(doc, sec, "nu0", &p->nu0, err, errlen));
-    TRY(ini_double(doc, sec, "beta", &p->beta, err, errlen));
-    TRY(ini_double(doc, sec, "E1", &p->E1, err, errlen));
-    TRY(ini_double(doc, sec, "nu1", &p->nu1, err, errlen));
-    TRY(ini_double(doc, sec, "c1b", &p->c1b, err, errlen));
-    TRY(ini_double(doc, sec, "J_crit", &p->J_crit, err, errlen));
-    TRY(ini_double(doc, sec, "q", &p->q, err, errlen));
-    TRY(ini_double(doc, sec, "r", &p->r, err, errlen));
-    TRY(ini_double(doc, sec, "phi0R", &p->phi0R, err, errlen));
-    TRY(ini_double(doc, sec, "phi1R", &p->phi1R, err, errlen));
-    int has_b = ini_double(doc, sec, "b", &p->b, err, errlen);
-    TRY(has_b);
-    TRY(ini_doubles(doc, sec, "K", p->K, 3, err, errlen));
-    int has_tab = read_btable(p, doc, sec, err, errlen);
-    TRY(has_tab);
-    TRY(ini_int(doc, sec, "depth_axis", &p->depth_axis, err, errlen));
-    TRY(ini_double(doc, sec, "z_bone", &p->z_bone, err, errlen));
-    TRY(ini_double(doc, sec, "thickness", &p->thickness, err, errlen));
-    TRY(ini_double(doc, sec, "xi", &p->xi, err, errlen));
-    int idx;
-    int rc = ini_word(doc, sec, "fibres", fibres, &idx, err, errlen);
-    TRY(rc);
-    if (rc == 1) p->fibres = idx;
-    TRY(ini_bool(doc, sec, "penalty", &p->penalty, err, errlen));
-    TRY(ini_bool(doc, sec, "depth_comp", &p->depth_comp, err, errlen));
-    TRY(ini_bool(doc, sec, "depth_b", &p->depth_b, err, errlen));
-    rc = ini_word(doc, sec, "sphere", sphere, &idx, err, errlen);
-    TRY(rc);
-    if (rc == 1) p->sphere = idx == 0 ? CART_SPHERE_DESIGN : CART_SPHERE_MERIDIAN;
-    TRY(ini_double(doc, sec, "sphere_tol", &p->sphere_tol, err, errlen));
-    TRY(ini_int(doc, sec, "sphere_order", &p->sphere_order, err, errlen));
-    rc = ini_word(doc, sec, "perm_model", perm, &idx, err, errlen);
-    TRY(rc);
-    if (rc == 1) p->perm_model = idx;
-    TRY(ini_double(doc, sec, "k0R", &p->k0R, err, errlen));
-    TRY(ini_double(doc, sec, "M", &p->perm_M, err, errlen));
-    TRY(ini_double(doc, sec, "kappa", &p->kappa, err, errlen));
-    TRY(ini_bool(doc, sec, "depth_k", &p->depth_k, err, errlen));
-    TRY(ini_double(doc, sec, "e_Rhom", &p->e_Rhom, err, errlen));
-    TRY(ini_double(doc, sec, "z_tol", &p->z_tol, err, errlen));
-    TRY(ini_int(doc, sec, "z_order", &p->z_order, err, errlen));
+    for (int i = 0; i < n; i++) {
+        int rc = read_param_row(&t[i], p, doc, sec, err, errlen);
+        TRY(rc);
+        if (t[i].type == CART_PT_BTABLE) has_tab = rc;
+        else if (!strcmp(t[i].key, "b")) has_b = rc;
+    }
 
     /* a key that the chosen effects would ignore is an error, not a silent no-op */
     if (p->depth_b && has_b == 1) {

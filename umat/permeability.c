@@ -27,6 +27,12 @@ static void k0_of(const cart_plan *pl, double J, double *k0, double *dk0)
     *dk0 = v * (pl->kappa / (J - pl->phisR) + pl->perm_M * J);
 }
 
+/* T += f I (.) I (tan_add_odot(T, f, I): 1 on the normal, 1/2 on the shear diagonal) */
+static void add_odot_eye(double T[36], double f)
+{
+    for (int I = 0; I < 6; I++) T[7 * I] += I < 3 ? f : 0.5 * f;
+}
+
 int cart_permeability(const cart_plan *pl, const double F[9], int want_tangent, cart_perm_result *res)
 {
     double J;
@@ -37,8 +43,8 @@ int cart_permeability(const cart_plan *pl, const double F[9], int want_tangent, 
     k0_of(pl, J, &k0, &dk0);
 
     int fibre = pl->perm_model == CART_PERM_FIBRE && pl->phi1R > 0.0;
-    double K[6], T[36] = {0};
-    int points = 0;
+    double K[6], T[36] = {0}, D[36] = {0};
+    int points = 0, have_D = 0;
     if (!fibre) {
         /* K = J k0 C^-1 */
         double f = J * k0, df = k0 + J * dk0;
@@ -56,7 +62,12 @@ int cart_permeability(const cart_plan *pl, const double F[9], int want_tangent, 
         sphere_C_in_K(pl, C, CK);
         double lam[3];
         sym_eigenvalues(C, lam);
-        points = sphere_structure(pl, CK, cart_z_order(pl, lam[2] / lam[0]), ZK, dZK);
+        int nt = cart_z_order(pl, lam[2] / lam[0]);
+        /* a fixed order (z_order) keeps the Theta x phi product rule of the convergence
+         * studies; from z_tol: x = cos Theta with per-node phi orders (sphere_structure.c) */
+        if (pl->z_fixed) points = sphere_structure(pl, CK, nt, ZK, dZK);
+        else points = sphere_structure_adaptive(pl, CK, nt, 0, 0.25 * pow(10.0, -pl->z_digits), ZK,
+                                                want_tangent ? dZK : NULL);
         sym_push(pl->R_K, ZK, Z);
         for (int i = 0; i < 6; i++) K[i] = ga * Z[i] + gc * Ci[i];
         if (want_tangent) {
@@ -68,11 +79,23 @@ int cart_permeability(const cart_plan *pl, const double F[9], int want_tangent, 
             tan_add_dyad(T, 0.5 * J * dga, Z, Ci);
             tan_add_dyad(T, 0.5 * J * dgc, Ci, Ci);
             tan_add_odot(T, -gc, Ci);
+            /* D in one push: F R_K pushes the moments, and F C^-1 F^T = I, F Z F^T = z */
+            double FR[9], z[6], JD[36];
+            mat3_mul(F, pl->R_K, FR);
+            voigt_push_matrix(FR, Q);
+            tan_push(Q, TK, TZ);
+            sym_push(F, Z, z);
+            for (int i = 0; i < 36; i++) JD[i] = ga * TZ[i];
+            for (int I = 0; I < 6; I++)
+                for (int L = 0; L < 3; L++) JD[6 * I + L] += 0.5 * J * (dga * z[I] + (I < 3) * dgc);
+            add_odot_eye(JD, -gc);
+            for (int i = 0; i < 36; i++) D[i] = JD[i] / J;
+            have_D = 1;
         }
     }
     /* k = J^-1 F K F^T; D = J^-1 F F F F : dK/dC.  Every output is checked in its final form,
      * and none is written unless all are finite (the header's promise) */
-    double k[6], D[36];
+    double k[6];
     sym_push(F, K, k);
     int bad = !isfinite(k0);
     for (int i = 0; i < 6; i++) {
@@ -80,13 +103,13 @@ int cart_permeability(const cart_plan *pl, const double F[9], int want_tangent, 
         bad |= !isfinite(k[i]) || !isfinite(K[i]);
     }
     if (want_tangent && !bad) {
-        double Q[36];
-        voigt_push_matrix(F, Q);
-        tan_push(Q, T, D);
-        for (int i = 0; i < 36; i++) {
-            D[i] /= J;
-            bad |= !isfinite(T[i]) || !isfinite(D[i]);
+        if (!have_D) {
+            double Q[36];
+            voigt_push_matrix(F, Q);
+            tan_push(Q, T, D);
+            for (int i = 0; i < 36; i++) D[i] /= J;
         }
+        for (int i = 0; i < 36; i++) bad |= !isfinite(T[i]) || !isfinite(D[i]);
     }
     if (bad) return res->status = CART_E_RANGE;
     memcpy(res->k, k, sizeof k);

@@ -30,6 +30,11 @@ int sphere_design(const cart_plan *plan, const double D[6], double A4[SYM4_N]);
  * with n_theta Gauss points in Theta and 2 n_theta trapezoid points in phi. */
 int sphere_structure(const cart_plan *plan, const double CK[6], int n_theta, double Z[6],
                      double dZ[SYM4_N]);
+/* The adaptive rule: n_theta Gauss points in x = cos Theta, at each the trapezoid rule in phi
+ * with N | TRIG_N nodes from an error bound tau of the phi integral (nphi_fixed > 0: that N at
+ * every node, for convergence studies).  dZ may be NULL (Z only).  Returns the points used. */
+int sphere_structure_adaptive(const cart_plan *plan, const double CK[6], int n_theta, int nphi_fixed,
+                              double tau, double Z[6], double dZ[SYM4_N]);
 
 /* The moment algebra (moments.c).  Moments over the whole sphere, closed form from E2, E4 of
  * the density. */

@@ -55,3 +55,156 @@ int sphere_structure(const cart_plan *plan, const double CK[6], int nt, double Z
     for (int k = 0; k < SYM4_N; k++) dZ[k] = -q[k];
     return nt * np;
 }
+
+/* ------------------------------------------------------------------------------------------
+ * The adaptive rule (what cart_permeability uses).  With x = cos Theta (ds = dx dphi, no trig
+ * per node), Gauss-Legendre in x over [0, 1] (the density's support for large |b|) and, at
+ * each x node, the trapezoid rule in phi with its own number of nodes N | 1920 (const tables).
+ * At fixed x, I4 is a trigonometric polynomial of degree 2 in phi,
+ *   I4 = m + p1 cos phi + q1 sin phi + p2 cos 2phi + q2 sin 2phi,
+ * and the numerators (the moments of A and A (x) A) have degree <= 4, so the phi sums reduce
+ * to 5 (Z) and 9 (dZ) harmonic sums.  The trapezoid error for f analytic in the strip
+ * |Im phi| < y is <= 4 pi max|f| / (e^{yN} - 1) (Trefethen & Weideman 2014, Thm 3.2); with
+ * e1, e2 the relative amplitudes of the two harmonics, |I4| >= m delta in the strip where
+ * e1 cosh y + e2 cosh 2y <= 1 - delta, and the numerators grow at most like cosh^4 y, so
+ *   N >= ln(8 / (delta^2 tau)) / y + 4
+ * bounds the relative error of the node's phi integral by tau.  The x order is fitted
+ * (cart_z_order) and calibrated (bench_sphere --calibrate-z). */
+static const int zphi_list[] = {6,  8,   10,  12,  16,  20,  24,  30,  32,  40,  48,  60,  64,
+                                80, 96,  120, 128, 160, 192, 240, 320, 384, 480, 640, 960, 1920};
+#define ZPHI_NLIST ((int)(sizeof zphi_list / sizeof zphi_list[0]))
+
+/* the smallest N of the list with ln(8 / (delta^2 tau)) / y + 4 <= N, the better of two
+ * choices of delta (1/2 and 1/10 of the margin 1 - e1 - e2) */
+static int zphi_nodes(double e1, double e2, double L0)
+{
+    double e = e1 + e2;
+    if (e < 1e-3) return 6; /* y > 6.2: N = 6 is within tau for tau > 1e-13 */
+    if (!(e < 1.0)) return TRIG_N; /* the strip bound says nothing (or NaN): the finest rule */
+    double best = HUGE_VAL;
+    for (int k = 0; k < 2; k++) {
+        double delta = (1.0 - e) * (k ? 0.1 : 0.5), T = 1.0 - delta;
+        /* u = cosh y from 2 e2 u^2 + e1 u - (T + e2) = 0, the positive root in a stable form */
+        double u = 2.0 * (T + e2) / (e1 + sqrt(e1 * e1 + 8.0 * e2 * (T + e2)));
+        double y = log(u + sqrt(u * u - 1.0));
+        best = fmin(best, (L0 - 2.0 * log(delta)) / y + 4.0);
+    }
+    for (int k = 0; k < ZPHI_NLIST; k++)
+        if (zphi_list[k] >= best) return zphi_list[k];
+    return TRIG_N;
+}
+
+int sphere_structure_adaptive(const cart_plan *plan, const double CK[6], int nt, int nphi_fixed,
+                              double tau, double Z[6], double dZ[SYM4_N])
+{
+    const double *gx = gauss_nodes(nt), *gw = gauss_weights(nt);
+    const double *tc = trig_cos(), *ts = trig_sin();
+    double a = fabs(plan->dens.a), x0 = 0.0, x1 = 1.0;
+    if (plan->clip > 0.0 && a > plan->clip) {
+        double r = sqrt(plan->clip / a);
+        if (plan->dens.a > 0.0) x0 = sqrt(1.0 - r * r); /* Theta <= asin r */
+        else x1 = r;                                     /* Theta >= pi/2 - asin r */
+    }
+    double half = 0.5 * (x1 - x0), mid = 0.5 * (x1 + x0);
+    /* Theta-independent parts of the phi harmonics */
+    double mA = 0.5 * (CK[0] + CK[1]), hp2 = 0.5 * (CK[0] - CK[1]), hq2 = CK[3];
+    double h1 = sqrt(CK[4] * CK[4] + CK[5] * CK[5]), h2 = sqrt(hp2 * hp2 + hq2 * hq2);
+    double L0 = log(8.0 / tau);
+    double z[6] = {0}, acc[SYM4_N] = {0};
+    int points = 0;
+    for (int i = 0; i < nt; i++) {
+        double x = mid + half * gx[i], s2 = 1.0 - x * x, s = sqrt(s2);
+        double m = s2 * mA + x * x * CK[2];
+        double p1 = 2.0 * s * x * CK[4], q1 = 2.0 * s * x * CK[5], p2 = s2 * hp2, q2 = s2 * hq2;
+        int N = nphi_fixed ? nphi_fixed : zphi_nodes(2.0 * s * x * h1 / m, s2 * h2 / m, L0);
+        int st = TRIG_N / N;
+        points += N;
+        double W = 2.0 * half * gw[i] * density_rho(&plan->dens, s2, x * x) * (2.0 * M_PI / N);
+        /* phi and phi + pi in pairs: cos phi, sin phi change sign, cos 2phi, sin 2phi do not,
+         * so I4 = A +- B and one division serves both: the even (+) and odd (-) parts of f
+         * are 2A/(A^2 - B^2) and -2B/(A^2 - B^2), those of g = f^2 are fe^2/2 + fo^2/2 and
+         * fe fo (N is even) */
+        double F0 = 0, Fc1 = 0, Fs1 = 0, Fc2 = 0, Fs2 = 0;
+        int h = N / 2;
+        if (!dZ) {
+            for (int j = 0; j < h; j++) {
+                double cp = tc[j * st], sp = ts[j * st];
+                double c2 = cp * cp - sp * sp, sn2 = 2.0 * cp * sp;
+                double A = m + p2 * c2 + q2 * sn2, B = p1 * cp + q1 * sp;
+                double D = 2.0 / (A * A - B * B), fe = A * D, fo = -B * D;
+                F0 += fe;
+                Fc1 += fo * cp;
+                Fs1 += fo * sp;
+                Fc2 += fe * c2;
+                Fs2 += fe * sn2;
+            }
+        } else {
+            double G0 = 0, Gc1 = 0, Gs1 = 0, Gc2 = 0, Gs2 = 0, Gc3 = 0, Gs3 = 0, Gc4 = 0, Gs4 = 0;
+            for (int j = 0; j < h; j++) {
+                double cp = tc[j * st], sp = ts[j * st];
+                double c2 = cp * cp - sp * sp, sn2 = 2.0 * cp * sp;
+                double A = m + p2 * c2 + q2 * sn2, B = p1 * cp + q1 * sp;
+                double D = 2.0 / (A * A - B * B), fe = A * D, fo = -B * D;
+                double ge = 0.5 * (fe * fe + fo * fo), go = fe * fo;
+                double c3 = cp * c2 - sp * sn2, sn3 = sp * c2 + cp * sn2;
+                double c4 = c2 * c2 - sn2 * sn2, sn4 = 2.0 * c2 * sn2;
+                F0 += fe;
+                Fc1 += fo * cp;
+                Fs1 += fo * sp;
+                Fc2 += fe * c2;
+                Fs2 += fe * sn2;
+                G0 += ge;
+                Gc1 += go * cp;
+                Gs1 += go * sp;
+                Gc2 += ge * c2;
+                Gs2 += ge * sn2;
+                Gc3 += go * c3;
+                Gs3 += go * sn3;
+                Gc4 += ge * c4;
+                Gs4 += ge * sn4;
+            }
+            /* weighted harmonic sums, per order n of (M1, M2): the weight W s^n x^(4-n) */
+            double w0 = W * x * x, w2 = W * s2;
+            double w4 = w2 * s2, w3 = w2 * s * x, ww2 = w2 * x * x, w1 = w0 * s * x;
+            w0 *= x * x;
+            acc[0] += w0 * G0;
+            acc[1] += w1 * Gc1;
+            acc[2] += w1 * Gs1;
+            acc[3] += ww2 * G0;
+            acc[4] += ww2 * Gc2;
+            acc[5] += ww2 * Gs2;
+            acc[6] += w3 * Gc1;
+            acc[7] += w3 * Gs1;
+            acc[8] += w3 * Gc3;
+            acc[9] += w3 * Gs3;
+            acc[10] += w4 * G0;
+            acc[11] += w4 * Gc2;
+            acc[12] += w4 * Gs2;
+            acc[13] += w4 * Gc4;
+            acc[14] += w4 * Gs4;
+        }
+        double ws = 0.5 * W * s2, wx = W * s * x;
+        z[0] += ws * (F0 + Fc2);
+        z[1] += ws * (F0 - Fc2);
+        z[2] += W * x * x * F0;
+        z[3] += ws * Fs2;
+        z[4] += wx * Fc1;
+        z[5] += wx * Fs1;
+    }
+    memcpy(Z, z, sizeof z);
+    if (dZ) {
+        /* sum g cp^(n-k) sp^k from the harmonics: cp^2 = (1 + c2)/2, cp sp = s2/2, ...,
+         * cp^4 = (3 + 4 c2 + c4)/8, cp^3 sp = (2 s2 + s4)/8, cp^2 sp^2 = (1 - c4)/8 */
+        const double *a_ = acc;
+        double q[SYM4_N] = {a_[0],
+                            a_[1], a_[2],
+                            0.5 * (a_[3] + a_[4]), 0.5 * a_[5], 0.5 * (a_[3] - a_[4]),
+                            0.25 * (3.0 * a_[6] + a_[8]), 0.25 * (a_[7] + a_[9]), 0.25 * (a_[6] - a_[8]),
+                            0.25 * (3.0 * a_[7] - a_[9]),
+                            0.125 * (3.0 * a_[10] + 4.0 * a_[11] + a_[13]), 0.125 * (2.0 * a_[12] + a_[14]),
+                            0.125 * (a_[10] - a_[13]), 0.125 * (2.0 * a_[12] - a_[14]),
+                            0.125 * (3.0 * a_[10] - 4.0 * a_[11] + a_[13])};
+        for (int k = 0; k < SYM4_N; k++) dZ[k] = -q[k];
+    }
+    return points;
+}

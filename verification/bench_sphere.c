@@ -16,6 +16,8 @@
  * 64 x 128, and the mean nanoseconds per call of the moments alone.  Exits 1 if an error
  * exceeds its tolerance.
  */
+#include "gauss.h"
+#include "internal.h"
 #include "sphere.h"
 #include "testmat.h"
 #include "umat_call.h"
@@ -137,6 +139,173 @@ static int calibrate(void)
     return bad ? 1 : 0;
 }
 
+/* --calibrate-z: the tolerance check of the structure integral Z and dZ/dC of the permeability
+ * (sphere_structure_adaptive with the x order of cart_z_order).  For b in [-50, 50] (the fit's
+ * nodes and points between them) and z_tol in {1e-6, 1e-8, 1e-10, 1e-12}, the worst error of
+ * Z and of the 15 moments of dZ/dC (each relative to its largest component) over 80 random
+ * deformations (as --calibrate) and the bench's four, K tilted, against the 128 x 1920 rule (whose
+ * agreement with the independent Theta x phi product rule at 128 x 256 is printed).  Exits 1
+ * if an error exceeds its tolerance. */
+static double z_err(const double z[6], const double q[SYM4_N], const double zr[6], const double qr[SYM4_N])
+{
+    return fmax(tm_relerr(z, zr, 6), tm_relerr(q, qr, SYM4_N));
+}
+
+static int calibrate_z(void)
+{
+    static const double cb[] = {-50, -30, -20, -12, -8, -5, -4, -2, -1, -0.5, 0, 0.5, 1, 2, 3, 4, 5, 8, 12, 20, 30, 50};
+    static const double ct[] = {1e-6, 1e-8, 1e-10, 1e-12};
+    const int nb = (int)(sizeof cb / sizeof cb[0]), nt = (int)(sizeof ct / sizeof ct[0]);
+    double K[3] = {0.3, -0.2, 1};
+    int bad = 0;
+    double xcheck = 0.0;
+    printf("| b | z_tol | worst error / z_tol | mean points | max points | mean x order |\n"
+           "|---|---|---|---|---|---|\n");
+    for (int ib = 0; ib < nb; ib++) {
+        cart_params p;
+        tm_params(&p, cb[ib], K);
+        p.perm_model = CART_PERM_FIBRE;
+        cart_plan ref;
+        tm_plan(&ref, &p, 0.5);
+        static double CKs[CAL_NF + 4][6], ZR[CAL_NF + 4][6], QR[CAL_NF + 4][SYM4_N], kap[CAL_NF + 4];
+        unsigned long long seed = 2026;
+        for (int f = 0; f < CAL_NF + 4; f++) {
+            double F[9], C[6], lam[3];
+            if (f < CAL_NF) tm_random_F(&seed, 0.5, 0.5, 2.0, F);
+            else memcpy(F, defs[f - CAL_NF].F, sizeof F);
+            sym_ata(F, C);
+            sphere_C_in_K(&ref, C, CKs[f]);
+            sym_eigenvalues(C, lam);
+            kap[f] = lam[2] / lam[0];
+            sphere_structure_adaptive(&ref, CKs[f], GAUSS_NMAX, TRIG_N, 1.0, ZR[f], QR[f]);
+            if (f % 8 == 0) {
+                double z2[6], q2[SYM4_N];
+                sphere_structure(&ref, CKs[f], GAUSS_NMAX, z2, q2);
+                xcheck = fmax(xcheck, z_err(z2, q2, ZR[f], QR[f]));
+            }
+        }
+        for (int it = 0; it < nt; it++) {
+            cart_params q = p;
+            q.z_tol = ct[it];
+            cart_plan pl;
+            tm_plan(&pl, &q, 0.5);
+            double worst = 0.0, pts = 0.0, pmax = 0.0, nx = 0.0;
+            for (int f = 0; f < CAL_NF + 4; f++) {
+                double z[6], dz[SYM4_N];
+                int n = cart_z_order(&pl, kap[f]);
+                int np = sphere_structure_adaptive(&pl, CKs[f], n, 0, 0.25 * ct[it], z, dz);
+                nx += n;
+                pts += np;
+                pmax = fmax(pmax, np);
+                worst = fmax(worst, z_err(z, dz, ZR[f], QR[f]));
+            }
+            if (worst > ct[it]) bad++;
+            printf("| %g | %.0e | %.2e%s | %.0f | %.0f | %.1f |\n", cb[ib], ct[it], worst / ct[it],
+                   worst > ct[it] ? " FAIL" : "", pts / (CAL_NF + 4), pmax, nx / (CAL_NF + 4));
+            fflush(stdout);
+        }
+    }
+    printf("\nreference 128 x 1920 against the Theta x phi product rule 128 x 256: %.1e\n", xcheck);
+    printf("%d of %d (b, z_tol) cases exceed their tolerance\n", bad, nb * nt);
+    return bad ? 1 : 0;
+}
+
+/* --perm: what accuracy costs in time for the permeability hook (fibre model, with tangent):
+ * the relative error of K and dK/dC (max component error / max component) against z_tol = 1e-13,
+ * versus ns per cart_permeability call (minimum of 3 timed repeats), for b in {-8, -2, 0, 2, 8}
+ * and the four deformations; z_order = n is the fixed Theta x phi product rule (n x 2n). */
+static double time_perm(const cart_plan *pl, const double F[9], double budget)
+{
+    cart_perm_result r;
+    double best = HUGE_VAL;
+    for (int rep = 0; rep < 3; rep++) {
+        long n = 0;
+        double t0 = now(), t;
+        do {
+            for (int k = 0; k < 8; k++) cart_permeability(pl, F, 1, &r);
+            n += 8;
+            t = now();
+        } while (t - t0 < budget);
+        best = fmin(best, (t - t0) / n * 1e9);
+    }
+    return best;
+}
+
+static int bench_perm(double budget)
+{
+    static const struct { const char *name; double tol; int order; } pc[] = {
+        {"z_order 8", 0, 8},       {"z_order 16", 0, 16},     {"z_order 32", 0, 32},
+        {"z_tol 1e-4", 1e-4, 0},   {"z_tol 1e-6", 1e-6, 0},   {"z_tol 1e-8", 1e-8, 0},
+        {"z_tol 1e-10", 1e-10, 0}, {"z_tol 1e-12", 1e-12, 0},
+    };
+    const int nc = (int)(sizeof pc / sizeof pc[0]);
+    double K[3] = {0, 0, 1}, e[8][5][4], t[8][5][4], pts[8][5][4], tk[5][4];
+    for (int ib = 0; ib < 5; ib++)
+        for (int d = 0; d < 4; d++) {
+            cart_params p;
+            tm_params(&p, bs[ib], K);
+            p.perm_model = CART_PERM_FIBRE;
+            p.sphere_tol = 1e-6;
+            p.z_tol = 1e-13;
+            cart_plan ref;
+            tm_plan(&ref, &p, 0.5);
+            cart_perm_result rr, r;
+            cart_permeability(&ref, defs[d].F, 1, &rr);
+            tk[ib][d] = time_call(&ref, defs[d].F, budget);
+            for (int c = 0; c < nc; c++) {
+                cart_params q = p;
+                q.z_tol = pc[c].tol > 0 ? pc[c].tol : 1e-8;
+                q.z_order = pc[c].order;
+                cart_plan pl;
+                tm_plan(&pl, &q, 0.5);
+                cart_permeability(&pl, defs[d].F, 1, &r);
+                e[c][ib][d] = fmax(tm_relerr(r.K, rr.K, 6), tm_relerr(r.dK_dC, rr.dK_dC, 36));
+                pts[c][ib][d] = r.sphere_points;
+                t[c][ib][d] = time_perm(&pl, defs[d].F, budget);
+            }
+        }
+    FILE *la = fopen("/proc/loadavg", "r");
+    char lbuf[64] = "?";
+    if (la) {
+        if (!fgets(lbuf, sizeof lbuf, la)) strcpy(lbuf, "?");
+        fclose(la);
+        lbuf[strcspn(lbuf, " ")] = 0;
+    }
+    printf("_Load average (1 min) when the table was measured: %s; compare rows as ratios._\n\n", lbuf);
+    printf("| rule | worst error, b = -8 | -2 | 0 | 2 | 8 | worst over all | mean ns/call | max ns/call | mean points |\n"
+           "|---|---|---|---|---|---|---|---|---|---|\n");
+    for (int c = 0; c < nc; c++) {
+        double we = 0, ts = 0, tm = 0, ps = 0;
+        printf("| %s |", pc[c].name);
+        for (int ib = 0; ib < 5; ib++) {
+            double w = 0;
+            for (int d = 0; d < 4; d++) {
+                w = fmax(w, e[c][ib][d]);
+                ts += t[c][ib][d];
+                tm = fmax(tm, t[c][ib][d]);
+                ps += pts[c][ib][d];
+            }
+            we = fmax(we, w);
+            printf(" %.1e |", w);
+        }
+        printf(" %.1e | %.0f | %.0f | %.0f |\n", we, ts / 20, tm, ps / 20);
+    }
+    printf("\nPer deformation (z_tol 1e-8): ns/call with tangent, worst over b; and against the solid "
+           "kernel (cart_point, stress + DDSDDE, sphere_tol 1e-6) at the same F and b\n\n"
+           "| deformation | max ns/call | worst error | points | hook / solid kernel (mean over b) |\n|---|---|---|---|---|\n");
+    for (int d = 0; d < 4; d++) {
+        double tm = 0, we = 0, ps = 0, rt = 0;
+        for (int ib = 0; ib < 5; ib++) {
+            tm = fmax(tm, t[5][ib][d]);
+            we = fmax(we, e[5][ib][d]);
+            ps = fmax(ps, pts[5][ib][d]);
+            rt += t[5][ib][d] / tk[ib][d] / 5;
+        }
+        printf("| %s | %.0f | %.1e | %.0f | %.2f |\n", defs[d].name, tm, we, ps, rt);
+    }
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     int quick = 0;
@@ -145,8 +314,10 @@ int main(int argc, char **argv)
         if (!strcmp(argv[i], "--quick")) quick = 1;
         else if (!strcmp(argv[i], "--csv") && i + 1 < argc) csvp = argv[++i];
         else if (!strcmp(argv[i], "--calibrate")) return calibrate();
+        else if (!strcmp(argv[i], "--calibrate-z")) return calibrate_z();
+        else if (!strcmp(argv[i], "--perm")) return bench_perm(quick ? 0.002 : 0.01);
         else {
-            fprintf(stderr, "usage: bench_sphere [--quick] [--csv FILE] | --calibrate\n");
+            fprintf(stderr, "usage: bench_sphere [--quick] [--csv FILE] | --calibrate | --calibrate-z | [--quick] --perm\n");
             return 2;
         }
     }

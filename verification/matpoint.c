@@ -259,18 +259,76 @@ static int run_path(const material *m, const char *path, double from, double to,
     return 0;
 }
 
+/* The parameter table as markdown (umat/README.md keeps a copy; test_docs checks it). */
 static void print_params(void)
 {
     int n;
     const cart_param_info *t = cart_param_table(&n);
-    printf("| key | PROPS | unit | default | admissible | meaning |\n|---|---|---|---|---|---|\n");
+    cart_params def;
+    cart_params_default(&def);
+    printf("| key | type | PROPS | unit | default | admissible | calibrated | meaning |\n"
+           "|---|---|---|---|---|---|---|---|\n");
     for (int i = 0; i < n; i++) {
-        char props[16] = "-";
-        if (t[i].props) snprintf(props, sizeof props, "%d", t[i].props);
-        if (!strcmp(t[i].key, "K")) snprintf(props, sizeof props, "13-15");
-        printf("| %s | %s | %s | %.6g | [%.3g, %.3g] | %s |\n", t[i].key, props, t[i].unit, t[i].def,
-               t[i].lo, t[i].hi, t[i].doc);
+        char type[64] = "", props[32] = "-", dflt[128] = "", cal[64] = "= admissible";
+        const void *f = (const char *)&def + t[i].offset;
+        switch (t[i].type) {
+        case CART_PT_DOUBLE: snprintf(type, sizeof type, "number"); break;
+        case CART_PT_INT: snprintf(type, sizeof type, "integer"); break;
+        case CART_PT_BOOL: snprintf(type, sizeof type, "on / off"); break;
+        case CART_PT_VEC3: snprintf(type, sizeof type, "3 numbers"); break;
+        case CART_PT_BTABLE: snprintf(type, sizeof type, "xi:b list"); break;
+        case CART_PT_SLOT: snprintf(type, sizeof type, "PROPS only"); break;
+        case CART_PT_ENUM:
+            for (int w = 0; t[i].words[w]; w++) {
+                size_t u = strlen(type);
+                snprintf(type + u, sizeof type - u, "%s%s", w ? " / " : "", t[i].words[w]);
+            }
+            break;
+        }
+        switch (t[i].type) {
+        case CART_PT_INT: snprintf(dflt, sizeof dflt, "%d", *(const int *)f); break;
+        case CART_PT_BOOL: snprintf(dflt, sizeof dflt, "%s", *(const int *)f ? "on" : "off"); break;
+        case CART_PT_ENUM: snprintf(dflt, sizeof dflt, "%s", t[i].words[*(const int *)f - t[i].word0]); break;
+        case CART_PT_VEC3: {
+            const double *v = f;
+            snprintf(dflt, sizeof dflt, "%.6g %.6g %.6g", v[0], v[1], v[2]);
+            break;
+        }
+        case CART_PT_BTABLE:
+            for (int k = 0; k < def.nb; k++) {
+                size_t u = strlen(dflt);
+                snprintf(dflt + u, sizeof dflt - u, "%s%g:%g", k ? " " : "", def.b_xi[k], def.b_val[k]);
+            }
+            break;
+        case CART_PT_DOUBLE: snprintf(dflt, sizeof dflt, "%.6g", *(const double *)f); break;
+        default: snprintf(dflt, sizeof dflt, "%.6g", t[i].def); break;
+        }
+        switch (t[i].enc) {
+        case CART_PE_PLAIN:
+            if (t[i].type == CART_PT_VEC3) snprintf(props, sizeof props, "%d-%d", t[i].props, t[i].props + 2);
+            else snprintf(props, sizeof props, "%d", t[i].props);
+            break;
+        case CART_PE_SWITCHES: snprintf(props, sizeof props, "%d", t[i].props); break;
+        case CART_PE_BIT: snprintf(props, sizeof props, "%d bit %d", t[i].props, t[i].bit); break;
+        case CART_PE_TOL: snprintf(props, sizeof props, "%d if < 1", t[i].props); break;
+        case CART_PE_ORDER: snprintf(props, sizeof props, "%d if >= 1", t[i].props); break;
+        case CART_PE_BSCALE: snprintf(props, sizeof props, "%d: b(0)", t[i].props); break;
+        default: break;
+        }
+        if (t[i].cal_lo != t[i].lo || t[i].cal_hi != t[i].hi)
+            snprintf(cal, sizeof cal, "[%.3g, %.3g]", t[i].cal_lo, t[i].cal_hi);
+        printf("| %s | %s | %s | %s | %s | [%.3g, %.3g] | %s | %s |\n", t[i].key, type, props, t[i].unit,
+               dflt, t[i].lo, t[i].hi, cal, t[i].doc);
     }
+}
+
+/* admissible values outside the calibrated ranges: one warning each, once, at set-up */
+static void print_warnings(const cart_params *p)
+{
+    char buf[2048];
+    if (!cart_params_warnings(p, buf, sizeof buf)) return;
+    for (char *line = strtok(buf, "\n"); line; line = strtok(NULL, "\n"))
+        fprintf(stderr, "matpoint: warning: %s\n", line);
 }
 
 int main(int argc, char **argv)
@@ -307,6 +365,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "matpoint: %s\n", err);
             return 1;
         }
+        print_warnings(&p);
         printf("PROPS ok: %d values; fibres %d, penalty %d, depth_comp %d, depth_b %d, sphere %s\n", n,
                p.fibres, p.penalty, p.depth_comp, p.depth_b,
                p.sphere == CART_SPHERE_DESIGN ? "design" : "meridian");
@@ -372,6 +431,7 @@ int main(int argc, char **argv)
         return 2;
     }
     ini_free(&doc);
+    print_warnings(&m.p);
     if (cart_plan_init(&m.plan, &m.p, m.p.xi, err, sizeof err)) {
         fprintf(stderr, "matpoint: %s\n", err);
         return 2;

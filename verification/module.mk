@@ -66,3 +66,16 @@ $(BIN)/amalg/.programs: $(PROGRAMS) $(BIN)/amalg/matpoint
 	@for p in $(filter-out %/matpoint,$(PROGRAMS)); do ln -sf ../$$(basename $$p) $(BIN)/amalg/$$(basename $$p); done
 	@touch $@
 $(AMALG_TEST_BINS): | $(BIN)/amalg/.programs
+
+# The permeability hook's accuracy-versus-time table (README block bench-perm) and the
+# tolerance check of its structure integral (make verify).
+BENCH_TARGETS += bench-perm
+.PHONY: bench-perm
+bench-perm: $(BIN)/bench_sphere
+	mkdir -p out/bench
+	$(BIN)/bench_sphere --perm > out/bench/perm.md
+	$(PYTHON) verification/readme_block.py README.md bench-perm out/bench/perm.md
+VERIFY_TARGETS += verify-z
+.PHONY: verify-z
+verify-z: $(BIN)/bench_sphere
+	$(BIN)/bench_sphere --calibrate-z

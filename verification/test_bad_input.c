@@ -78,22 +78,9 @@ static void ini_case(const char *text, const char *want_line, const char *want_k
 
 static void matpoint_case(const char *argv0)
 {
-    char dir[512], cmd[1400];
-    snprintf(dir, sizeof dir, "%s", argv0);
-    char *sl = strrchr(dir, '/');
-    if (!sl) return;
-    *sl = 0;
-    char path[] = "/tmp/cart_mp_XXXXXX";
-    int fd = mkstemp(path);
-    const char *t = "[material]\nb = 2\nE1 = 10 MPa\n";
-    if (write(fd, t, strlen(t)) < 0) {}
-    close(fd);
-    snprintf(cmd, sizeof cmd, "%s/matpoint %s --F '1 0 0 0 1 0 0 0 1' 2>&1", dir, path);
-    FILE *f = popen(cmd, "r");
-    char buf[1024] = "";
-    size_t n = f ? fread(buf, 1, sizeof buf - 1, f) : 0;
-    buf[n] = 0;
-    int st = f ? pclose(f) : -1;
+    char path[32], buf[1024];
+    int st = tl_matpoint(argv0, "[material]\nb = 2\nE1 = 10 MPa\n", "--F '1 0 0 0 1 0 0 0 1'", "2>&1",
+                         path, buf, sizeof buf);
     char want[600];
     snprintf(want, sizeof want, "%s:3: E1:", path);
     CHECK(WEXITSTATUS(st) == 2 && strstr(buf, want), "matpoint on a bad INI: status %d, '%s'", WEXITSTATUS(st), buf);

@@ -258,6 +258,36 @@ static void class5_orders(void)
     host_contract(&io, "underflowing C");
 }
 
+/* umatht_ (found by the fuzzer on the way): an infinite or a NaN pressure gradient DTEMDX
+ * gave a non-finite FLUX with PNEWDT untouched */
+static void umatht_flux(void)
+{
+    umat_io io;
+    io_init(&io, shear03, "CART");
+    umat_call(&io, thesis, 21);   /* the hand-over */
+    const double tp[6] = {2, 0.001, 4.638, 0.0848, 0, 1e-8};
+    const double grads[3][3] = {{HUGE_VAL, 0, 0}, {NAN, 0, 0}, {0.1, -0.2, 0.3}};
+    for (int g = 0; g < 3; g++) {
+        double u = 0, dudt = 0, dudg[3] = {0}, flux[3], dfdt[3] = {0}, dfdg[9], temp = 0, dtemp = 0;
+        double tim[2] = {0, 0}, dtime = 1, predef = 0, dpred = 0, dtemdx[3], pnewdt = 1.0;
+        memcpy(dtemdx, grads[g], sizeof dtemdx);
+        int ntgrd = 3, nstatv = 23, nprops = 6, one = 1;
+        char name[80];
+        memset(name, ' ', sizeof name);
+        memcpy(name, "CART", 4);
+        umatht_(&u, &dudt, dudg, flux, dfdt, dfdg, io.statev, &temp, &dtemp, dtemdx, tim, &dtime,
+                &predef, &dpred, name, &ntgrd, &nstatv, (double *)tp, &nprops, io.coords, &pnewdt,
+                &one, &one, &one, &one, &one, &one, sizeof name);
+        int fin = finite_n(flux, 3) && finite_n(dfdg, 9);
+        if (g < 2)
+            CHECK(pnewdt == 0.25 && fin && flux[0] == 0.0, "umatht_ gradient %d: PNEWDT %g, flux1 %g", g,
+                  pnewdt, flux[0]);
+        else
+            CHECK(pnewdt == 1.0 && fin && flux[0] != 0.0, "umatht_ finite gradient: PNEWDT %g, flux1 %g",
+                  pnewdt, flux[0]);
+    }
+}
+
 /* ---------------------------------------------------------------- INI message contract */
 static void write_file(const char *path, const char *text)
 {
@@ -386,6 +416,7 @@ static void ini_contract(const char *argv0)
     scene_case(argv0, "reference_fe", "[material]\nb = 1\n[loading]\nt_ramp = 3000\n", ":4: t_ramp: ", "t_end");
     scene_case(argv0, "reference_fe", "[material]\nb = 1\n[geometry]\nheight = 1e-13\n", ":4: height: ", "mm");
     scene_case(argv0, "reference_fe", "[material]\nb = \0331\n", ":2: b: ", NULL);
+    scene_case(argv0, "reference_fe", "[material]\nb = 1\nthickness = 5\n", ":3: thickness: ", "probe");
     /* remodel: the same contract */
     scene_case(argv0, "remodel", "[geometry]\nR0 = 2\nR1 = 1\n", ":3: R1: ", "R0");
     scene_case(argv0, "remodel", "[numerics]\nrtol = 1\n", ":2: rtol: ", NULL);
@@ -441,6 +472,7 @@ int main(int argc, char **argv)
     class3_derived_constants();
     class4_permeability();
     class5_orders();
+    umatht_flux();
     ini_contract(argv[0]);
     fibre_axis_named(argv[0]);
     return tl_report("test_reliability");

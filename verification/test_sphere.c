@@ -159,6 +159,25 @@ static void closed_forms(void)
     double E2 = pl.dens.E2;
     double want[6] = {0.5 * (1 - E2) / l2, 0.5 * (1 - E2) / l2, E2 / l2, 0, 0, 0};
     CHECK(tm_relerr(Z, want, 6) < 1e-12, "structure integral at C = l^2 I: %.2e", tm_relerr(Z, want, 6));
+    /* the adaptive rule of the hook (x = cos Theta, per-node phi orders): the same closed form,
+     * dZ(l^2 I) = -A4 / l^4 (the full-sphere moments), the independent Theta x phi product
+     * rule at a general C, and Z alone (no tangent) identical to Z with the tangent */
+    double Za[6], dZa[SYM4_N], Zb[6], full[SYM4_N];
+    sphere_structure_adaptive(&pl, CK, 40, 0, 1e-13, Za, dZa);
+    sphere_full_moments(&pl.dens, full);
+    for (int k = 0; k < SYM4_N; k++) full[k] = -full[k] / (l2 * l2);
+    CHECK(tm_relerr(Za, want, 6) < 1e-12, "adaptive structure integral at C = l^2 I: %.2e",
+          tm_relerr(Za, want, 6));
+    CHECK(tm_relerr(dZa, full, SYM4_N) < 1e-12, "adaptive dZ at C = l^2 I: %.2e",
+          tm_relerr(dZa, full, SYM4_N));
+    double CG[6] = {1.3, 0.8, 1.1, 0.2, -0.15, 0.1};
+    sphere_structure(&pl, CG, 64, Z, dZ);
+    int na = sphere_structure_adaptive(&pl, CG, 64, 0, 1e-14, Za, dZa);
+    sphere_structure_adaptive(&pl, CG, 64, 0, 1e-14, Zb, NULL);
+    CHECK(tm_relerr(Za, Z, 6) < 1e-12 && tm_relerr(dZa, dZ, SYM4_N) < 1e-12,
+          "adaptive vs product rule at a general C: Z %.2e, dZ %.2e (%d points)", tm_relerr(Za, Z, 6),
+          tm_relerr(dZa, dZ, SYM4_N), na);
+    CHECK(!memcmp(Za, Zb, sizeof Za), "Z without the tangent differs from Z with it");
 }
 
 /* the constant Voigt -> moment table against its definition */

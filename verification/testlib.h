@@ -6,6 +6,9 @@
 #define CART_TESTLIB_H
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
 
 static int tl_pass, tl_fail;
 
@@ -41,5 +44,28 @@ static inline double tl_rand(unsigned long long *s)
 {
     *s = *s * 6364136223846793005ULL + 1442695040888963407ULL;
     return (double)(*s >> 11) / 9007199254740992.0;
+}
+
+/* Runs the matpoint beside argv0 on a temporary INI file holding ini_text (its name in path,
+ * removed again by the caller), with args; stdout and stderr as `redirect` says (e.g. "2>&1")
+ * into out.  The wait status, or -1 if nothing ran. */
+static inline int tl_matpoint(const char *argv0, const char *ini_text, const char *args,
+                              const char *redirect, char path[32], char *out, size_t outlen)
+{
+    char dir[512], cmd[1400];
+    snprintf(dir, sizeof dir, "%s", argv0);
+    snprintf(path, 32, "/tmp/cart_mp_XXXXXX");
+    out[0] = 0;
+    char *sl = strrchr(dir, '/');
+    int fd = sl ? mkstemp(path) : -1;
+    if (fd < 0) return -1;
+    *sl = 0;
+    if (write(fd, ini_text, strlen(ini_text)) < 0) {}
+    close(fd);
+    snprintf(cmd, sizeof cmd, "%s/matpoint %s %s %s", dir, path, args, redirect);
+    FILE *f = popen(cmd, "r");
+    size_t n = f ? fread(out, 1, outlen - 1, f) : 0;
+    out[n] = 0;
+    return f ? pclose(f) : -1;
 }
 #endif

@@ -526,6 +526,9 @@ class Integrator:
         self.dt_max = fx["dt_max"] if fx["dt_max"] > 0 else self.t_end / 10.0
         self.dt_min = fx["dt_min"]
         self.order_max = fx["order"]
+        self.fixed = fx["fixed_dt"]
+        if self.fixed > 0:
+            self.dt0 = self.dt_max = self.fixed
         self.newton_max = sc["solver"]["newton_max"]
         self.ntol = fx["newton_rtol"]
         self.stops = sorted(set([float(t) for t in self.platen.t[1:]] +
@@ -590,7 +593,7 @@ class Integrator:
                 continue
             # local error estimate
             err = None
-            if est_c is not None:
+            if est_c is not None and self.fixed <= 0:
                 err = est_c * prob.wrms(prob.w.x.array - pred, prob.w.x.array)
                 if err > 1.0:
                     self.stats["err_fail"] += 1
@@ -625,6 +628,8 @@ class Integrator:
             if any(abs(t - kk) <= 1e-12 * kk for kk in self.kinks):
                 hist = [(t, y)]          # restart: the solution's derivative jumps here
                 h_new = self.dt0
+            if self.fixed > 0:
+                h_new = self.fixed
             h = h_new
             del t_old
         return step

@@ -40,4 +40,4 @@ verify-fenicsx: $(FX_STAMP) $(OBJ)/libcartumat.so $(BIN)/reference_fe
 	$(FX_ENV) REFERENCE_FE=$(BIN)/reference_fe $(PYTHON) $(FX_VDIR)/verify.py
 
 bench-fenicsx: $(FX_STAMP) $(OBJ)/libcartumat.so $(BIN)/reference_fe
-	$(FX_ENV) REFERENCE_FE=$(BIN)/reference_fe $(PYTHON) $(FX_VDIR)/bench.py
+	$(FX_ENV) REFERENCE_FE=$(BIN)/reference_fe $(PYTHON) $(FX_VDIR)/bench.py --readme

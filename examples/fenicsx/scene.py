@@ -294,6 +294,7 @@ def read(path, sets=()):
         "dt0": doc.get_float("fenicsx", "dt0", s["h_init"] if s["h_init"] > 0 else 0.0),
         "dt_max": doc.get_float("fenicsx", "dt_max", s["h_max"] if s["h_max"] > 0 else 0.0),
         "dt_min": doc.get_float("fenicsx", "dt_min", 1e-8),
+        "fixed_dt": doc.get_float("fenicsx", "fixed_dt", 0.0),
         "newton_rtol": doc.get_float("fenicsx", "newton_rtol", 1e-3),
         "linear_solver": doc.get_word("fenicsx", "linear_solver", ("mumps", "superlu_dist"), "mumps"),
         "threads": doc.get_int("fenicsx", "threads", 1),

@@ -57,7 +57,7 @@ def cases():
                       group="mpi", mesh="6 x 4"))
     # homogeneous Holmes-Mow
     for scn, tag in ((HMF, "hmf"), (HMB, "hmb")):
-        for nr, nz in ((4, 2), (8, 4)):
+        for nr, nz in ((4, 2), (8, 4), (12, 6)):
             c.append(dict(name="%s_%dx%d" % (tag, nr, nz), kind="fx", scene=scn,
                           args=m(nr, nz) + tol(1e-4) + nof, group=tag, mesh="%d x %d" % (nr, nz)))
     # tolerance study on 4 x 3
@@ -68,6 +68,10 @@ def cases():
     for nr, nz in ((4, 2), (6, 4), (8, 6)):
         c.append(dict(name="tilted_%dx%d" % (nr, nz), kind="fx", scene=TILTED,
                       args=m(nr, nz) + tol(1e-4) + nof, group="tilted", mesh="%d x %d" % (nr, nz)))
+    # the same scene without the tilt (K = z), for the size of the effect
+    c.append(dict(name="tilted0_6x4", kind="fx", scene=TILTED,
+                  args=m(6, 4) + tol(1e-4) + nof + ["--set", "material.K=0 0 1"], group="tilted",
+                  mesh="6 x 4, K = z (no tilt)"))
     # mesh study of the thesis scene
     for nr, nz in ((4, 3), (6, 4), (8, 6)):
         c.append(dict(name="mesh_%dx%d" % (nr, nz), kind="fx", scene=THESIS,
@@ -82,6 +86,14 @@ def cases():
     for r in (1e-2, 1e-3, 1e-4):
         c.append(dict(name="tolBE_%g" % r, kind="fx", scene=THESIS,
                       args=m(4, 3) + tol(r) + nof + ["--set", "fenicsx.order=1"], group="tolBE", rtol=r))
+    # fixed steps: observed order of BDF2 and BE (4 x 3 mesh, to 60 s)
+    for order in (2, 1):
+        for h in (2.0, 1.0, 0.5, 0.25):
+            c.append(dict(name="fixed%d_%g" % (order, h), kind="fx", scene=THESIS,
+                          args=m(4, 3) + tol(1e-4) + nof + ["--set", "loading.t_end=60", "--set",
+                                                           "fenicsx.fixed_dt=%g" % h, "--set",
+                                                           "fenicsx.order=%d" % order],
+                          group="fixed%d" % order, h=h))
     # the finest mesh last (~10-20 min on the shared 2 cores)
     c.append(dict(name="mesh_12x8", kind="fx", scene=THESIS, args=m(12, 8) + tol(1e-4) + nof,
                   group="mesh", mesh="12 x 8"))
@@ -153,6 +165,9 @@ def main():
     ap.add_argument("--out", default=os.path.join(REPO, "out", "bench_fenicsx"))
     ap.add_argument("--only", nargs="*")
     ap.add_argument("--report-only", action="store_true")
+    ap.add_argument("--readme", action="store_true",
+                    help="also write the tables into examples/fenicsx/README.md (between the "
+                         "bench-fenicsx markers)")
     a = ap.parse_args()
     cs = cases()
     if a.only:
@@ -168,6 +183,13 @@ def main():
     with open(os.path.join(a.out, "bench.md"), "w") as f:
         f.write(md)
     sys.stdout.write(md)
+    if a.readme:
+        rp = os.path.join(REPO, "examples", "fenicsx", "README.md")
+        txt = open(rp).read()
+        b, e = "<!-- bench-fenicsx:begin -->", "<!-- bench-fenicsx:end -->"
+        i, j = txt.index(b) + len(b), txt.index(e)
+        with open(rp, "w") as f:
+            f.write(txt[:i] + "\n" + md + txt[j:])
 
 
 def fmt(x, p=6):
@@ -219,6 +241,7 @@ def report(res):
     table("tol", "ref_thesis", "Thesis scene, 4 x 3 mesh: tolerance (time-step) convergence, BDF2")
     table("tolBE", "ref_thesis", "Thesis scene, 4 x 3 mesh: backward Euler only (fenicsx.order = 1)")
     order_table(res, L)
+    fixed_table(res, L)
     table("hmf", "ref_hmf", "Homogeneous Holmes-Mow, frictionless base (rtol 1e-4)")
     table("hmb", "ref_hmb", "Homogeneous Holmes-Mow, bonded base (rtol 1e-4)")
     tilted_table(res, L)
@@ -260,6 +283,33 @@ def order_table(res, L):
                         slope([p[0] for p in pts], [p[2] for p in pts])))
 
 
+def fixed_table(res, L):
+    import math
+    for order, name in ((2, "BDF2"), (1, "backward Euler")):
+        rows = sorted([(c["h"], s, sm) for (c, s, sm) in res.values()
+                       if c.get("group") == "fixed%d" % order], key=lambda x: -x[0])
+        if len(rows) < 3:
+            continue
+        L.append("Fixed steps, %s (thesis scene, 4 x 3 mesh, 15 %% in 30 s, to 60 s): observed order "
+                 "p = log2(|F(2h) - F(h)| / |F(h) - F(h/2)|)\n" % name)
+        L.append("| h [s] | steps | force at 30 s [N] | diff | p | force at 60 s [N] | diff | p |")
+        L.append("|---|---|---|---|---|---|---|---|")
+        prev = [None, None]
+        dprev = [None, None]
+        for h, s, sm in rows:
+            f = [at(s, 30.0, 2), at(s, 60.0, 2)]
+            cells = []
+            for k in range(2):
+                d = None if prev[k] is None else abs(f[k] - prev[k])
+                p = (math.log(dprev[k] / d, 2) if (d and dprev[k]) else None)
+                cells.append((f[k], d, p))
+                prev[k], dprev[k] = f[k], d
+            L.append("| %g | %d | %s |" % (h, sm.get("steps", 0), " | ".join(
+                "%.7f | %s | %s" % (f_, "-" if d_ is None else "%.2e" % d_, "-" if p_ is None else "%.2f" % p_)
+                for f_, d_, p_ in cells)))
+        L.append("")
+
+
 def tilted_table(res, L):
     rows = [(c, s, sm) for (c, s, sm) in res.values() if c.get("group") == "tilted"]
     if not rows:
@@ -285,8 +335,10 @@ def mpi_table(res, L):
         return
     import numpy as np
     L.append("### MPI (thesis scene, rtol 1e-3)\n")
-    if "mpi1_6x4" in res and "mpi2_6x4" in res:
-        s1, s2 = np.array(res["mpi1_6x4"][1]), np.array(res["mpi2_6x4"][1])
+    for tag in ("4x3", "6x4", "8x6"):
+        if not ("mpi1_" + tag in res and "mpi2_" + tag in res):
+            continue
+        s1, s2 = np.array(res["mpi1_" + tag][1]), np.array(res["mpi2_" + tag][1])
         same = s1.shape == s2.shape and np.allclose(s1[:, 0], s2[:, 0], rtol=1e-9, atol=1e-12)
         if same:
             d = np.max(np.abs(s1[:, 2] - s2[:, 2])) / np.max(np.abs(s1[:, 2]))
@@ -295,7 +347,9 @@ def mpi_table(res, L):
             f2 = np.interp(s1[:, 0], s2[:, 0], s2[:, 2])
             d = np.max(np.abs(s1[:, 2] - f2)) / np.max(np.abs(s1[:, 2]))
             how = "different step sequences (%d vs %d), -n 2 interpolated" % (len(s1), len(s2))
-        L.append("6 x 4 mesh, -n 1 vs -n 2: %s; max |force difference| / peak force = %.2e.\n" % (how, d))
+        dp = np.max(np.abs(s1[:, 3] - s2[:, 3])) / np.max(np.abs(s1[:, 3])) if same else float("nan")
+        L.append("%s mesh, -n 1 vs -n 2: %s; max |force difference| / peak force = %.2e, axis "
+                 "pressure %.2e (the CSV has 10 significant digits).\n" % (tag.replace("x", " x "), how, d, dp))
     L.append("| mesh | ranks | cells | unknowns | steps | Newton | wall [s] | material | assembly | linear solve | other |")
     L.append("|---|---|---|---|---|---|---|---|---|---|---|")
     for c, s, sm in sorted(rows, key=lambda x: (x[2]["unknowns"], x[0]["np"])):
@@ -306,6 +360,29 @@ def mpi_table(res, L):
             100 * (w - sm.get("mat", 0) - sm.get("asm", 0) - sm.get("sol", 0)) / w))
     L.append("\n(material / assembly / solve shares are rank 0's wall time in each; the material "
              "time is the cartumat batch calls.)\n")
+    # cost growth, one rank: wall time per Newton iteration vs unknowns (mpi1_* and the mesh study)
+    pts = []
+    for (c, s_, sm) in res.values():
+        if (c.get("group") == "mpi" and c.get("np", 1) == 1) or c.get("group") == "mesh":
+            if sm.get("newton"):
+                pts.append((sm["unknowns"], sm["wall"] / sm["newton"], c["name"], sm))
+    pts.sort()
+    if len(pts) >= 3:
+        L.append("Cost growth, one rank (wall time per Newton iteration, each with one material "
+                 "evaluation, one residual + Jacobian assembly and one MUMPS factorisation):\n")
+        L.append("| run | unknowns | wall / Newton iteration [s] | material [s/it] | assembly [s/it] | solve [s/it] |")
+        L.append("|---|---|---|---|---|---|")
+        for n, w, name, sm in pts:
+            it = sm["newton"]
+            L.append("| %s | %d | %.3f | %.3f | %.3f | %.3f |" % (name, n, w, sm["mat"] / it,
+                                                               sm["asm"] / it, sm["sol"] / it))
+        xs = np.log([p[0] for p in pts])
+        ys = np.log([p[1] for p in pts])
+        ym = np.log([p[3]["sol"] / p[3]["newton"] for p in pts])
+        ya = np.log([(p[3]["mat"] + p[3]["asm"]) / p[3]["newton"] for p in pts])
+        L.append("\nLeast-squares fit: time per iteration ~ unknowns^%.2f (linear solve ^%.2f, "
+                 "material + assembly ^%.2f).\n" % (np.polyfit(xs, ys, 1)[0], np.polyfit(xs, ym, 1)[0],
+                                                    np.polyfit(xs, ya, 1)[0]))
 
 
 if __name__ == "__main__":

@@ -4,6 +4,7 @@
 #                    finding (crash, sanitizer report, non-finite output, broken message)
 #   make tsan        verification/test_race.c built with -fsanitize=thread, 8 threads
 #   make fuzz-deps   clang + compiler-rt (libFuzzer, TSan) from Debian when missing
+#   make soak        40 interrupted reference_fe runs: every series.csv stays valid (soak.sh)
 # Everything is built with clang into $(BUILD)/fuzz, separate from the gcc builds.
 FUZZ_CC      := clang
 FUZZ_DIR     := $(BUILD)/fuzz
@@ -78,3 +79,8 @@ tsan: fuzz-deps $(FUZZ_DIR)/bin/tsan_race
 	@TSAN_OPTIONS="halt_on_error=1 exitcode=66 $(TSAN_OPTIONS)" $(FUZZ_DIR)/bin/tsan_race
 
 -include $(shell find $(FUZZ_OBJ) -name '*.d' 2>/dev/null)
+
+# make soak: 40 reference_fe runs stopped by SIGINT/SIGTERM at random times; series.csv valid
+.PHONY: soak
+soak: deps $(BIN)/reference_fe
+	@$(SHELL) verification/fuzz/soak.sh $(BIN) 40
