@@ -114,6 +114,12 @@ int cart_umat_mode(const char *cmname, size_t len)
 void cart_umat_pack(int ntens, const double *v6, const double *m36, double *stress, double *ddsdde)
 {
     static const int map4[4] = {0, 1, 2, 3};
+    if (ntens == 6) {   /* 3-D: the Voigt order is ours, a transposing copy */
+        if (stress) memcpy(stress, v6, 6 * sizeof *v6);
+        for (int a = 0; a < 6; a++)
+            for (int b = 0; b < 6; b++) ddsdde[a + 6 * b] = m36[6 * a + b];
+        return;
+    }
     for (int a = 0; a < ntens; a++) {
         int I = ntens == 6 ? a : map4[a];
         if (stress) stress[a] = v6[I];

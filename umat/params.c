@@ -152,27 +152,30 @@ const cart_param_info *cart_param_table(int *n)
 #define FIELD(T, t, p) ((T *)(void *)((char *)(p) + (t)->offset))
 #define CFIELD(T, t, p) ((const T *)(const void *)((const char *)(p) + (t)->offset))
 
+/* the table's default of row t */
+static inline void default_row(const cart_param_info *t, cart_params *p)
+{
+    switch (t->type) {
+    case CART_PT_DOUBLE: *FIELD(double, t, p) = t->def; break;
+    case CART_PT_INT:
+    case CART_PT_BOOL:
+    case CART_PT_ENUM: *FIELD(int, t, p) = (int)t->def; break;
+    case CART_PT_VEC3:
+        for (int k = 0; k < 3; k++) FIELD(double, t, p)[k] = t->def;
+        break;
+    case CART_PT_BTABLE:
+        p->nb = 5;
+        memcpy(p->b_xi, thesis_b_xi, sizeof thesis_b_xi);
+        memcpy(p->b_val, thesis_b_val, sizeof thesis_b_val);
+        break;
+    default: break;
+    }
+}
+
 void cart_params_default(cart_params *p)
 {
     memset(p, 0, sizeof *p);
-    for (int i = 0; i < P_COUNT; i++) {
-        const cart_param_info *t = &table[i];
-        switch (t->type) {
-        case CART_PT_DOUBLE: *FIELD(double, t, p) = t->def; break;
-        case CART_PT_INT:
-        case CART_PT_BOOL:
-        case CART_PT_ENUM: *FIELD(int, t, p) = (int)t->def; break;
-        case CART_PT_VEC3:
-            for (int k = 0; k < 3; k++) FIELD(double, t, p)[k] = t->def;
-            break;
-        case CART_PT_BTABLE:
-            p->nb = 5;
-            memcpy(p->b_xi, thesis_b_xi, sizeof thesis_b_xi);
-            memcpy(p->b_val, thesis_b_val, sizeof thesis_b_val);
-            break;
-        default: break;
-        }
-    }
+    for (int i = 0; i < P_COUNT; i++) default_row(&table[i], p);
 }
 
 void cart_params_copy_perm(cart_params *dst, const cart_params *src)
@@ -225,7 +228,7 @@ static int reject(const cart_param_info *t, int k, double v, char *err, size_t e
          t->hi, t->unit);
 }
 
-static int admissible(const cart_param_info *t, double v)
+static inline int admissible(const cart_param_info *t, double v)
 {
     return isfinite(v) && v >= t->lo && v <= t->hi &&
            (t->type == CART_PT_DOUBLE || t->type == CART_PT_VEC3 || t->type == CART_PT_BTABLE ||
@@ -300,7 +303,11 @@ static const char *derived_constants(const cart_params *p, double phis_min, doub
         s0 = cart_phi0_shape(0.038 / 0.124) / cart_phi0_shape_mean;
         s1 = cart_phi1_shape(0.0) / cart_phi1_shape_mean;
     }
-    double alpha = alpha_hom * (p->phi0R * pow(s0, 2.0 * p->beta) + p->phi1R * pow(s1, 2.0 * p->beta));
+    /* s0, s1 < 1.32 and beta <= 50 (its row): the bracket is below 1.32^100 (phi0R + phi1R)
+     * < 1e13, so below 1e290 alpha_hom (finite or not, d[4] decides) needs no pow: it is
+     * only checked, and the pows are a fifth of what the check costs */
+    double alpha = fabs(alpha_hom) < 1e290 ? alpha_hom
+                 : alpha_hom * (p->phi0R * pow(s0, 2.0 * p->beta) + p->phi1R * pow(s1, 2.0 * p->beta));
     double c1b = p->c1b > 0.0 ? p->c1b : cart_c1b_derived(p);
     double k0 = p->depth_k ? cart_k0R_at(p, phis_min, p->phi0R + p->phi1R) : p->k0R;
     d[0] = HA;
@@ -320,6 +327,8 @@ static const char *derived_constants(const cart_params *p, double phis_min, doub
  * out.  *keys receives the INI key(s) at fault, space-separated, most likely first (a combined
  * condition names every key it reads), so that an INI reader can point at the line the user
  * wrote. */
+static int check_cross(const cart_params *p, const char **keys, char *err, size_t errlen);
+
 int cart_params_check_keys(const cart_params *p, const char **keys, char *err, size_t errlen)
 {
     int rc;
@@ -328,6 +337,12 @@ int cart_params_check_keys(const cart_params *p, const char **keys, char *err, s
     *keys = "";
     for (int i = 0; i < P_COUNT; i++)
         if ((*keys = table[i].key, rc = check_row(i, p, err, errlen))) return rc;
+    return check_cross(p, keys, err, errlen);
+}
+
+/* The conditions between parameters (after every row's range has passed). */
+static int check_cross(const cart_params *p, const char **keys, char *err, size_t errlen)
+{
 #define FAILK(k, ...) do { *keys = (k); FAIL(__VA_ARGS__); } while (0)
     /* the field is a tolerance; a fixed order is sphere_order (PROPS(21) >= 1 sets that) */
     if (p->sphere_tol >= 1.0)
@@ -517,7 +532,19 @@ int cart_params_from_props(cart_params *p, const double *props, int nprops, char
         int rc = unpack_row(&table[i], p, props, err, errlen);
         if (rc) return rc;
     }
-    return cart_params_check(p, err, errlen);
+    /* cart_params_check, less the rows that cannot fail here: a row no slot sets holds its
+     * default (admissible: test_params_table), and the unpacking has already admitted the
+     * integer, enum, bit and order rows it wrote.  The first failing row is the same. */
+    for (int i = 0; i < P_COUNT; i++) {
+        const cart_param_info *t = &table[i];
+        if (t->enc == CART_PE_NONE ||
+            !(t->type == CART_PT_DOUBLE || t->type == CART_PT_VEC3 || t->type == CART_PT_BTABLE))
+            continue;
+        int rc = check_row(i, p, err, errlen);
+        if (rc) return rc;
+    }
+    const char *keys;
+    return check_cross(p, &keys, err, errlen);
 }
 
 static int pack_row(const cart_param_info *t, const cart_params *p, double *v, char *err, size_t errlen)

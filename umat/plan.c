@@ -87,6 +87,10 @@ static int plan_finite(const cart_plan *pl, char *err, size_t errlen)
                                        "K frame", "K frame", "K frame", "K frame", "K frame",
                                        "K frame", "K frame"};
     _Static_assert(sizeof v / sizeof v[0] == sizeof name / sizeof name[0], "names");
+    /* the common case in one sweep: v * 0 is 0 for finite v, NaN for inf and NaN */
+    double z = 0.0;
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++) z += v[i] * 0.0;
+    if (z == 0.0) return CART_OK;
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
         if (!isfinite(v[i])) {
             snprintf(err, errlen, "derived constant %s = %g at depth xi = %g is not finite "

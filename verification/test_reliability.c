@@ -10,6 +10,7 @@
  *  4. cart_permeability: CART_OK only with every output finite (D at J ~ 17), nothing written
  *     otherwise;
  *  5. no float-to-int conversion of an infinite order (smallest eigenvalue of C underflows).
+ * Also umatht_ with a non-finite DTEMDX (found by the fuzzer while fixing these).
  * Then: file:line: key (file: [section]) for every rejection of a material or scene file,
  * printable characters only; reference_fe names the fibre axis in the scene's words. */
 #include "internal.h"
