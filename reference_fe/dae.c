@@ -7,6 +7,7 @@
  * (fe_rates), at t = 0 and again after every kink of the platen history, where IDA is stopped
  * (IDASetStopTime) and re-initialised. */
 #include "bandlu.h"
+#include "umfpack_ls.h"
 #include "run.h"
 #include "sparse.h"
 #include "sun_compat.h"
@@ -235,17 +236,18 @@ int fe_dae_run(fe_model *m, fe_output *o, fe_run *r)
     id = N_VNew_Serial(n, ctx);
     atol = N_VNew_Serial(n, ctx);
     ytmp = N_VNew_Serial(n, ctx);
-    if (sc->linsol == FE_LS_KLU) {
+    if (sc->linsol == FE_LS_KLU || sc->linsol == FE_LS_UMFPACK) {
 #ifdef FE_HAVE_KLU
         if (fe_csc_build(&dc.csc, m, err, sizeof err)) {
             snprintf(r->stop, sizeof r->stop, "%s", err);
             goto done;
         }
         A = SUNSparseMatrix(n, n, dc.csc.nnz, CSC_MAT, ctx);
-        LS = A ? fe_timed_ls_new(SUNLinSol_KLU(y, A, ctx), &m->st, ctx) : NULL;
+        if (sc->linsol == FE_LS_KLU) LS = A ? fe_timed_ls_new(SUNLinSol_KLU(y, A, ctx), &m->st, ctx) : NULL;
+        else LS = A ? fe_umfpack_new(n, &m->st, ctx) : NULL;
 #else
-        snprintf(r->stop, sizeof r->stop, "linear = klu: this build has no KLU (install "
-                 "libsuitesparse-dev and rebuild)");
+        snprintf(r->stop, sizeof r->stop, "linear = %s: this build has no SuiteSparse (install "
+                 "libsuitesparse-dev and rebuild)", sc->linsol == FE_LS_KLU ? "klu" : "umfpack");
         goto done;
 #endif
     } else {

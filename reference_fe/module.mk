@@ -13,7 +13,7 @@ FE_LDLIBS := -llapack -lblas $(LDLIBS)
 ifneq ($(wildcard /usr/include/suitesparse/klu.h),)
   FE_KLU_FLAGS := -DFE_HAVE_KLU -I/usr/include/suitesparse
   FE_SUNLIBS += $(SUNLIB)/libsundials_sunlinsolklu.a $(SUNLIB)/libsundials_sunmatrixsparse.a
-  FE_LDLIBS := -lklu $(FE_LDLIBS)
+  FE_LDLIBS := -lumfpack -lklu $(FE_LDLIBS)
 endif
 
 $(OBJ)/$(FE_DIR)/%.o: CFLAGS += $(SUNINC) -I$(FE_DIR) $(FE_KLU_FLAGS)

@@ -18,7 +18,7 @@
 static const char *const w_elem[] = {"q9", "q8", NULL};
 static const char *const w_contact[] = {"bonded", "frictionless", NULL};
 static const char *const w_lateral[] = {"free", "confined", NULL};
-static const char *const w_linear[] = {"band", "klu", NULL};
+static const char *const w_linear[] = {"band", "klu", "umfpack", NULL};
 #define F(f) .offset = offsetof(fe_scene, f)
 #define WITHIN(l, h, w) .check = INI_WITHIN, .lo = (l), .hi = (h), .what = (w)
 #define POSITIVE(l, h, w) .check = INI_POSITIVE, .lo = (l), .hi = (h), .what = (w)

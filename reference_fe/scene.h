@@ -24,7 +24,7 @@
 enum fe_elem { FE_Q9 = 0, FE_Q8 = 1 };
 enum fe_contact { FE_BONDED = 0, FE_FRICTIONLESS = 1 };
 enum fe_lateral { FE_LAT_FREE = 0, FE_LAT_CONFINED = 1 };
-enum fe_linsol { FE_LS_BAND = 0, FE_LS_KLU = 1 };
+enum fe_linsol { FE_LS_BAND = 0, FE_LS_KLU = 1, FE_LS_UMFPACK = 2 };
 
 typedef struct fe_scene {
     char path[512];

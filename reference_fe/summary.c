@@ -32,7 +32,9 @@ void fe_summary(FILE *f, const fe_model *m, const fe_output *o, const fe_run *r)
     if (sc->fluid)
         fprintf(f, "solver:     IDA (BDF), rtol %g, atol_u %g mm, atol_p %g MPa; linear: "
                    "%s; %d thread(s)\n", sc->rtol, sc->atol_u, sc->atol_p,
-                sc->linsol == FE_LS_KLU ? "SUNDIALS KLU (sparse LU, COLAMD order)" : "LAPACK band LU (dgbtrf/dgbtrs)",
+                sc->linsol == FE_LS_KLU ? "SUNDIALS KLU (sparse LU, COLAMD order)"
+                : sc->linsol == FE_LS_UMFPACK ? "UMFPACK (multifrontal sparse LU, symbolic analysis reused)"
+                : "LAPACK band LU (dgbtrf/dgbtrs)",
                 m->nthreads);
     else
         fprintf(f, "solver:     Newton, newton_tol %g, %d load steps per ramp; linear: LAPACK band LU; "

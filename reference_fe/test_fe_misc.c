@@ -263,8 +263,9 @@ static double last_force(const char **sets, int nsets, char *stop, size_t len, i
 static void klu(void)
 {
     char stop[1200];
-    int done_b, done_k;
+    int done_b, done_k, done_u;
     const char *band[] = {"solver.linear=band"}, *sp[] = {"solver.linear=klu"};
+    const char *um[] = {"solver.linear=umfpack"};
     double Fb = last_force(band, 1, stop, sizeof stop, &done_b);
     CHECK(done_b, "band: %s", stop);
     double Fk = last_force(sp, 1, stop, sizeof stop, &done_k);
@@ -273,8 +274,17 @@ static void klu(void)
     printf("  KLU vs band LU: force at 60 s %.12g vs %.12g N\n", Fk, Fb);
     CHECK_REL(Fk, Fb, 1e-8, 1e-12, "KLU vs band LU");
 #else
-    CHECK(!done_k && strstr(stop, "no KLU"), "klu without SuiteSparse: %s", stop);
+    CHECK(!done_k && strstr(stop, "no SuiteSparse"), "klu without SuiteSparse: %s", stop);
+#endif
+    double Fu = last_force(um, 1, stop, sizeof stop, &done_u);
+#ifdef FE_HAVE_KLU
+    CHECK(done_u, "umfpack: %s", stop);
+    printf("  UMFPACK vs band LU: force at 60 s %.12g vs %.12g N\n", Fu, Fb);
+    CHECK_REL(Fu, Fb, 1e-8, 1e-12, "UMFPACK vs band LU");
+#else
+    CHECK(!done_u && strstr(stop, "no SuiteSparse"), "umfpack without SuiteSparse: %s", stop);
     (void)Fk;
+    (void)Fu;
     (void)Fb;
 #endif
 }

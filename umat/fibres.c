@@ -39,18 +39,19 @@ int part_fibres(const cart_plan *pl, const cart_kin *k, int want, double *W, dou
         AD[I] = v;
     }
     if (want & CART_WANT_ENERGY) *W += 0.5 * c * sym_ddot(AD, D);
-    double G[9], Q[36];
+    /* pushed by G: the stress as G (A4:D) G^T, the tangent as the moments of G M (no 6x6
+     * push matrix) */
+    double G[9];
     mat3_mul(k->P, pl->R_K, G);
-    voigt_push_matrix(G, Q);
-    if (want & CART_WANT_STRESS)
-        for (int I = 0; I < 6; I++) {
-            double v = 0.0;
-            for (int J = 0; J < 6; J++) v += Q[6 * I + J] * AD[J];
-            s[I] += 2.0 * c * v;
-        }
+    if (want & CART_WANT_STRESS) {
+        double GS[6];
+        sym_push(G, AD, GS);
+        for (int I = 0; I < 6; I++) s[I] += 2.0 * c * GS[I];
+    }
     if (want & CART_WANT_TANGENT) {
-        double TQ[36];
-        tan_push(Q, T, TQ);
+        double A4G[SYM4_N], TQ[36];
+        sym4_push(G, A4, A4G);
+        sym4_to_voigt(A4G, TQ);
         for (int i = 0; i < 36; i++) t[i] += 4.0 * c * TQ[i];
     }
     return CART_OK;

@@ -527,22 +527,29 @@ int cart_params_from_props(cart_params *p, const double *props, int nprops, char
              nprops, NPROPS_CART);
     for (int i = 0; i < nprops; i++)
         if (!isfinite(props[i])) FAIL("PROPS(%d) = %g is not finite", i + 1, props[i]);
-    for (int i = 0; i < P_COUNT; i++) {
-        if (table[i].enc == CART_PE_NONE) continue;
-        int rc = unpack_row(&table[i], p, props, err, errlen);
-        if (rc) return rc;
-    }
-    /* cart_params_check, less the rows that cannot fail here: a row no slot sets holds its
-     * default (admissible: test_params_table), and the unpacking has already admitted the
-     * integer, enum, bit and order rows it wrote.  The first failing row is the same. */
+    /* Unpacking and the row checks of cart_params_check in one pass (hosts call this on
+     * every increment of every point), less the rows that cannot fail here: a row no slot sets
+     * holds its default (admissible: test_params_table), and the unpacking has already
+     * admitted the integer, enum, bit and order rows it wrote.  An unpacking error is reported
+     * at once, a failed range only after all rows are unpacked, so that the message is the
+     * one unpack-then-check would give: the first failing row, or the unpacking error. */
+    int bad = -1;
     for (int i = 0; i < P_COUNT; i++) {
         const cart_param_info *t = &table[i];
-        if (t->enc == CART_PE_NONE ||
-            !(t->type == CART_PT_DOUBLE || t->type == CART_PT_VEC3 || t->type == CART_PT_BTABLE))
+        if (t->enc == CART_PE_NONE) continue;
+        if (t->enc == CART_PE_PLAIN && t->type == CART_PT_DOUBLE) {
+            double v = props[t->props - 1];   /* finite: checked above */
+            *FIELD(double, t, p) = v;
+            if (bad < 0 && !(v >= t->lo && v <= t->hi)) bad = i;
             continue;
-        int rc = check_row(i, p, err, errlen);
+        }
+        int rc = unpack_row(t, p, props, err, errlen);
         if (rc) return rc;
+        if (bad < 0 && (t->type == CART_PT_DOUBLE || t->type == CART_PT_VEC3 ||
+                        t->type == CART_PT_BTABLE) && check_row(i, p, NULL, 0))
+            bad = i;
     }
+    if (bad >= 0) return check_row(bad, p, err, errlen);
     const char *keys;
     return check_cross(p, &keys, err, errlen);
 }

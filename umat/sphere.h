@@ -43,6 +43,8 @@ void sphere_full_moments(const cart_density *d, double A4[SYM4_N]);
 extern const unsigned char sym4_of_voigt[36];
 /* The fully symmetric tensor as a 6x6 Voigt matrix (no factors). */
 void sym4_to_voigt(const double A4[SYM4_N], double T[36]);
+/* the moments of G M from those of M (the push of the fourth moments by G, row-major) */
+void sym4_push(const double G[9], const double A4[SYM4_N], double out[SYM4_N]);
 /* A2 (Voigt 6) = tr_34 A4 */
 void sym4_trace(const double A4[SYM4_N], double A2[6]);
 #endif

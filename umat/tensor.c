@@ -210,25 +210,55 @@ void tan_push(const double Q[36], const double T[36], double out[36])
         }
 }
 
-void tan_add_dyad(double T[36], double f, const double a[6], const double b[6])
+void tan_add_dyad(double T[restrict 36], double f, const double a[6], const double b[6])
 {
     for (int I = 0; I < 6; I++)
         for (int J = 0; J < 6; J++) T[6 * I + J] += f * a[I] * b[J];
 }
 
-void tan_add_odot_pair(double T[36], double f, const double a[6], const double b[6])
+void tan_add_odot_pair(double T[restrict 36], double f, const double a[6], const double b[6])
 {
-    double A[9], B[9];
-    sym_to_mat(a, A);
-    sym_to_mat(b, B);
-    for (int I = 0; I < 6; I++) {
-        int i = voigt_i[I], j = voigt_j[I];
-        for (int J = 0; J < 6; J++) {
-            int k = voigt_i[J], l = voigt_j[J];
-            T[6 * I + J] += f * 0.5 * (A[3 * i + k] * B[3 * j + l] + A[3 * i + l] * B[3 * j + k] +
-                                       B[3 * i + k] * A[3 * j + l] + B[3 * i + l] * A[3 * j + k]);
-        }
-    }
+    /* T_IJ += f/2 (A_ik B_jl + A_il B_jk + B_ik A_jl + B_il A_jk), (I, J) = ((i, j), (k, l)),
+     * A = mat(a), B = mat(b) read straight from Voigt storage, written out (generated from
+     * voigt_i, voigt_j; a loop spends more on index arithmetic than on the products).  The
+     * same products in the same order as the 3x3 form: the same bits. */
+    const double h = f * 0.5;
+    T[0] += h * (a[0] * b[0] + a[0] * b[0] + b[0] * a[0] + b[0] * a[0]);
+    T[1] += h * (a[3] * b[3] + a[3] * b[3] + b[3] * a[3] + b[3] * a[3]);
+    T[2] += h * (a[4] * b[4] + a[4] * b[4] + b[4] * a[4] + b[4] * a[4]);
+    T[3] += h * (a[0] * b[3] + a[3] * b[0] + b[0] * a[3] + b[3] * a[0]);
+    T[4] += h * (a[0] * b[4] + a[4] * b[0] + b[0] * a[4] + b[4] * a[0]);
+    T[5] += h * (a[3] * b[4] + a[4] * b[3] + b[3] * a[4] + b[4] * a[3]);
+    T[6] += h * (a[3] * b[3] + a[3] * b[3] + b[3] * a[3] + b[3] * a[3]);
+    T[7] += h * (a[1] * b[1] + a[1] * b[1] + b[1] * a[1] + b[1] * a[1]);
+    T[8] += h * (a[5] * b[5] + a[5] * b[5] + b[5] * a[5] + b[5] * a[5]);
+    T[9] += h * (a[3] * b[1] + a[1] * b[3] + b[3] * a[1] + b[1] * a[3]);
+    T[10] += h * (a[3] * b[5] + a[5] * b[3] + b[3] * a[5] + b[5] * a[3]);
+    T[11] += h * (a[1] * b[5] + a[5] * b[1] + b[1] * a[5] + b[5] * a[1]);
+    T[12] += h * (a[4] * b[4] + a[4] * b[4] + b[4] * a[4] + b[4] * a[4]);
+    T[13] += h * (a[5] * b[5] + a[5] * b[5] + b[5] * a[5] + b[5] * a[5]);
+    T[14] += h * (a[2] * b[2] + a[2] * b[2] + b[2] * a[2] + b[2] * a[2]);
+    T[15] += h * (a[4] * b[5] + a[5] * b[4] + b[4] * a[5] + b[5] * a[4]);
+    T[16] += h * (a[4] * b[2] + a[2] * b[4] + b[4] * a[2] + b[2] * a[4]);
+    T[17] += h * (a[5] * b[2] + a[2] * b[5] + b[5] * a[2] + b[2] * a[5]);
+    T[18] += h * (a[0] * b[3] + a[0] * b[3] + b[0] * a[3] + b[0] * a[3]);
+    T[19] += h * (a[3] * b[1] + a[3] * b[1] + b[3] * a[1] + b[3] * a[1]);
+    T[20] += h * (a[4] * b[5] + a[4] * b[5] + b[4] * a[5] + b[4] * a[5]);
+    T[21] += h * (a[0] * b[1] + a[3] * b[3] + b[0] * a[1] + b[3] * a[3]);
+    T[22] += h * (a[0] * b[5] + a[4] * b[3] + b[0] * a[5] + b[4] * a[3]);
+    T[23] += h * (a[3] * b[5] + a[4] * b[1] + b[3] * a[5] + b[4] * a[1]);
+    T[24] += h * (a[0] * b[4] + a[0] * b[4] + b[0] * a[4] + b[0] * a[4]);
+    T[25] += h * (a[3] * b[5] + a[3] * b[5] + b[3] * a[5] + b[3] * a[5]);
+    T[26] += h * (a[4] * b[2] + a[4] * b[2] + b[4] * a[2] + b[4] * a[2]);
+    T[27] += h * (a[0] * b[5] + a[3] * b[4] + b[0] * a[5] + b[3] * a[4]);
+    T[28] += h * (a[0] * b[2] + a[4] * b[4] + b[0] * a[2] + b[4] * a[4]);
+    T[29] += h * (a[3] * b[2] + a[4] * b[5] + b[3] * a[2] + b[4] * a[5]);
+    T[30] += h * (a[3] * b[4] + a[3] * b[4] + b[3] * a[4] + b[3] * a[4]);
+    T[31] += h * (a[1] * b[5] + a[1] * b[5] + b[1] * a[5] + b[1] * a[5]);
+    T[32] += h * (a[5] * b[2] + a[5] * b[2] + b[5] * a[2] + b[5] * a[2]);
+    T[33] += h * (a[3] * b[5] + a[1] * b[4] + b[3] * a[5] + b[1] * a[4]);
+    T[34] += h * (a[3] * b[2] + a[5] * b[4] + b[3] * a[2] + b[5] * a[4]);
+    T[35] += h * (a[1] * b[2] + a[5] * b[5] + b[1] * a[2] + b[5] * a[5]);
 }
 
 void tan_add_odot(double T[36], double f, const double a[6])

@@ -4,7 +4,7 @@
  replace the text between the markers
 <!-- NAME:begin --> and <!-- NAME:end --> in README.md by FILE's content, stamped with
 the machine and the date, so that benchmark tables in the README are the measured ones."""
-import datetime, platform, re, subprocess, sys
+import datetime, os, platform, re, subprocess, sys
 
 
 def machine():
@@ -41,7 +41,8 @@ def main():
         readme, name, path = args[:3]
         body = open(path).read().rstrip()
     text = open(readme).read()
-    stamp = "" if "--no-stamp" in sys.argv else "_Measured %s on %s._\n\n" % (datetime.date.today().isoformat(), machine())
+    stamp = "" if "--no-stamp" in sys.argv else "_Measured %s on %s, load average %.1f (1 min; the machine is shared)._\n\n" % (
+        datetime.date.today().isoformat(), machine(), os.getloadavg()[0])
     pat = re.compile(r"(<!-- %s:begin -->\n)(?:.*?\n)?(<!-- %s:end -->)" % (re.escape(name), re.escape(name)), re.S)
     if not pat.search(text):
         sys.exit("readme_block: no <!-- %s:begin/end --> markers in %s" % (name, readme))

@@ -196,9 +196,29 @@ static void voigt_table(void)
     CHECK(bad == 0, "%d entries of sym4_of_voigt are wrong", bad);
 }
 
+/* the direct push of the 15 moments (fibres.c) against the 6x6 Voigt push Q T Q^T */
+static void moment_push(void)
+{
+    unsigned long long seed = 11;
+    double worst = 0.0;
+    for (int c = 0; c < 200; c++) {
+        double G[9], A4[SYM4_N], A4G[SYM4_N], T[36], Q[36], want[36], got[36];
+        for (int i = 0; i < 9; i++) G[i] = (i % 4 == 0 ? 1.0 : 0.0) + (2.0 * tl_rand(&seed) - 1.0);
+        for (int k = 0; k < SYM4_N; k++) A4[k] = 2.0 * tl_rand(&seed) - 1.0;
+        sym4_to_voigt(A4, T);
+        voigt_push_matrix(G, Q);
+        tan_push(Q, T, want);
+        sym4_push(G, A4, A4G);
+        sym4_to_voigt(A4G, got);
+        worst = fmax(worst, tm_relerr(got, want, 36));
+    }
+    CHECK(worst < 1e-13, "sym4_push differs from the 6x6 push by %g", worst);
+}
+
 int main(void)
 {
     voigt_table();
+    moment_push();
     caps();
     design_vs_meridian();
     tolerance_honoured();
