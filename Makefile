@@ -32,7 +32,12 @@ SUNINC  := -I$(SUNDIR)/include
 SUNLIB  := $(SUNDIR)/lib/x86_64-linux-gnu
 
 WARN    := -Wall -Wextra -Werror -Wshadow -Wpointer-arith -Wstrict-prototypes -Wmissing-prototypes
-CFLAGS  := -std=c11 -D_DEFAULT_SOURCE $(OPT) -g $(WARN) $(SANFLAGS) -Iumat -I$(GEN) -MMD -MP
+# Include paths per module: outside umat/ only the headers umat exports are visible
+# ($(GEN)/include: cartumat.h for hosts, and the project toolkit of INI reader, scene-table
+# reader, Gauss rules and tensor algebra); umat's own objects and white-box tests add -Iumat.
+UMAT_EXPORTS     := cartumat.h ini.h ini_table.h params_ini.h gauss.h tensor.h
+UMAT_EXPORT_HDRS := $(addprefix $(GEN)/include/,$(UMAT_EXPORTS))
+CFLAGS  := -std=c11 -D_DEFAULT_SOURCE $(OPT) -g $(WARN) $(SANFLAGS) -I$(GEN)/include -I$(GEN) -MMD -MP
 LDFLAGS := $(SANFLAGS)
 LDLIBS  := -lm -lpthread
 
@@ -66,11 +71,11 @@ $(DEPS_STAMP):
 	@mkdir -p $(dir $@) && touch $@
 
 # ---------------------------------------------------------------- rules
-$(OBJ)/%.o: %.c | $(DEPS_STAMP)
+$(OBJ)/%.o: %.c | $(DEPS_STAMP) $(UMAT_EXPORT_HDRS)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) $(MOD_CFLAGS) -c $< -o $@
 
-$(OBJ)/gen/%.o: $(GEN)/%.c
+$(OBJ)/gen/%.o: $(GEN)/%.c | $(UMAT_EXPORT_HDRS)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS) -c $< -o $@
 
@@ -81,6 +86,7 @@ BENCH_CMDS :=
 
 include umat/module.mk
 include verification/module.mk
+include umat/tests/module.mk
 -include verification/analytic/module.mk
 -include reference_fe/module.mk
 -include remodel/module.mk

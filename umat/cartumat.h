@@ -317,6 +317,42 @@ int cart_perm_batch(int n, const double *props, int nprops, const double *tprops
                     double *K, double *dK_dC, double *D, double *k0, double *J, int nthreads,
                     int *bad, char *err, size_t errlen);
 
+/* ------------------------------------------------------------------ STATEV and the C form of umat_
+ * STATEV layout of the UMAT (0-based here, 1-based in umat/README.md). */
+enum {
+    CART_SV_XI = 0,      /* depth xi */
+    CART_SV_XISET = 1,   /* 1 once xi is set (from COORDS, or by the user) */
+    CART_SV_J = 2,       /* J = det F */
+    CART_SV_ACTIVE = 3,  /* fraction of fibres in tension */
+    CART_SV_I4MIN = 4,   /* smallest / largest I4 over all directions */
+    CART_SV_I4MAX = 5,
+    CART_SV_W = 6,       /* strain energy, MPa */
+    CART_SV_F = 7,       /* F (DFGRD1) row-major, 9 values: for the UMATHT hand-over */
+    CART_SV_PHI1 = 16,   /* phi_1R(xi)   -- what UMATHT needs besides F, written once per call */
+    CART_SV_PHIS = 17,   /* phi_sR(xi) */
+    CART_SV_B = 18,      /* b(xi) */
+    CART_SV_K = 19,      /* K, unit, 3 values */
+    CART_SV_PHISHOM = 22,/* phi_sR,hom (for the depth-dependent k_0R of (7.50)) */
+    CART_NSTATV_MAX = 23
+};
+#define CART_NSTATV_UMATHT 23   /* NSTATV needed when UMATHT reads the hand-over */
+#define CART_NSTATV_MIN 2
+
+/* The host convention a CMNAME selects: enum cart_frame ("CART_TL..." material, "CART_NL..."
+ * rotated, anything else spatial; CalculiX's ABAQUS / ABAQUSNL prefix is skipped). */
+int cart_umat_mode(const char *cmname, size_t len);
+/* One umat_ call without the Fortran wrapping: fills res, updates statev (layout above).
+ * CART_E_PARAM (bad PROPS / NSTATV, message in err), a kinematic failure code (res holds a
+ * finite fallback tangent), or CART_OK. */
+int cart_umat_point(const double *props, int nprops, double *statev, int nstatv,
+                    const double *coords, const double *dfgrd1, int frame, cart_result *res,
+                    char *err, size_t errlen);
+/* UMATHT: thermal PROPS (6) -> the permeability parameters of p; one UMATHT evaluation from the
+ * STATEV hand-over (CART_E_PARAM with message, a kinematic code, or CART_OK). */
+int cart_umatht_props(cart_params *p, const double *props, int nprops, char *err, size_t errlen);
+int cart_umatht_point(const double *props, int nprops, const double *statev, int nstatv,
+                      int frame, cart_perm_result *res, char *err, size_t errlen);
+
 /* ------------------------------------------------------------------ Abaqus entry points
  * Fortran ABI: every argument by pointer, hidden trailing length of CMNAME.
  * The argument lists are written out once, here: CART_UMAT_ARGS / CART_UMATHT_ARGS declare a

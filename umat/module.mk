@@ -20,8 +20,14 @@ $(GEN)/gauss_table.c: umat/gen_gauss.c
 	$(BUILD)/tools/gen_gauss > $@.tmp && mv $@.tmp $@
 
 $(OBJ)/gen/gauss_table.o: CFLAGS += -Iumat
-# position-independent, so that the shared library is made of the very same objects
-$(UMAT_OBJ): CFLAGS += -fPIC
+# position-independent, so that the shared library is made of the very same objects; umat's own
+# headers are visible to umat's objects only
+$(UMAT_OBJ): CFLAGS += -fPIC -Iumat
+
+# the headers umat exports to the rest of the project (the list: UMAT_EXPORTS, top Makefile)
+$(GEN)/include/%.h: umat/%.h
+	@mkdir -p $(dir $@)
+	cp $< $@
 
 $(UMAT_OBJ): | $(GEN)/gauss_table.c
 

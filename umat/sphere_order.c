@@ -1,7 +1,7 @@
 /* sphere_order.c: the order of each sphere rule from the tolerance and b.  The constants
  * are fitted to convergence studies (worst case over random deformations), so that the
  * relative error stays below the tolerance; for the fibre moments the check is
- * verification/bench_sphere.c --calibrate. */
+ * umat/tests/bench_sphere.c --calibrate. */
 #include "internal.h"
 #include "gauss.h"
 #include <math.h>

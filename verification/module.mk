@@ -19,10 +19,7 @@ elastic: deps $(BIN)/matpoint
 	$(PYTHON) verification/elastic_validation.py --matpoint $(BIN)/matpoint --out out/elastic
 
 # Benchmarks (make bench): the sphere-rule accuracy vs time table goes into README.md.
-PROGRAMS += $(BIN)/bench_sphere
-$(BIN)/bench_sphere: $(OBJ)/verification/bench_sphere.o $(LIBCART)
-	@mkdir -p $(dir $@)
-	$(CC) $(LDFLAGS) $^ -o $@ $(LDLIBS)
+# ($(BIN)/bench_sphere is built by umat/tests/module.mk: it reaches umat's internals)
 BENCH_TARGETS += bench-sphere
 .PHONY: bench-sphere
 bench-sphere: $(BIN)/bench_sphere
@@ -79,3 +76,9 @@ VERIFY_TARGETS += verify-z
 .PHONY: verify-z
 verify-z: $(BIN)/bench_sphere
 	$(BIN)/bench_sphere --calibrate-z
+
+# the layout contract: internal headers of umat/ stay inside umat/, the top level is fixed
+TEST_BINS += $(BIN)/test_layout
+$(BIN)/test_layout: verification/test_layout.sh Makefile
+	@mkdir -p $(dir $@)
+	sed -e 's|@EXPORTS@|$(UMAT_EXPORTS)|' $< > $@ && chmod +x $@

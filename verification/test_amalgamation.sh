@@ -20,7 +20,7 @@ if [ -f "$tmp/plain.o" ]; then
     extra=$(comm -23 "$tmp/names" "$tmp/lib" | tr '\n' ' ')
     [ -z "$extra" ] && ok || ko "amalgamation exports names the library does not: $extra"
     # internal cart_ helpers of the archive are not in the amalgamation's surface
-    for s in cart_admissible cart_plan_build cart_umat_point; do
+    for s in cart_admissible cart_plan_build cart_umat_pack; do
         grep -qx "$s" "$tmp/names" && ko "internal $s is global in the amalgamation" || ok
     done
     for s in umat_ umatht_ cart_point cart_permeability cart_umat_batch cart_params_from_ini; do

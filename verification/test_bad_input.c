@@ -2,8 +2,8 @@
  * and a defined failure (cart_umat_point returns CART_E_PARAM; umat_ prints the message and
  * exits with status 3); a malformed INI is rejected with file, line and key, by the library
  * and by matpoint. */
+#include "cartumat.h"
 #include "testmat.h"
-#include "umat_adapter.h"
 #include "umat_call.h"
 #include <stdlib.h>
 #include <sys/wait.h>

@@ -2,8 +2,8 @@
  * tangent) or are diagnosed: near compaction, both sides of J_crit, fibres at the tension
  * threshold, |b| = 200, stretch 3, compression to J = 0.3, degenerate cone geometry, and
  * inadmissible kinematics through umat_ (STRESS kept, PNEWDT < 1, DDSDDE finite). */
+#include "cartumat.h"
 #include "testmat.h"
-#include "umat_adapter.h"
 #include <stdlib.h>
 
 static int finite_all(const cart_result *r)

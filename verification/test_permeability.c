@@ -7,8 +7,8 @@
  *  - hard cases finite: J = phi_sR + 1e-9, |b| = 200, stretch 3;
  *  - UMATHT's FLUX and DFDG equal the C hook through the STATEV hand-over written by umat_;
  *  - bad permeability parameters get a message. */
+#include "cartumat.h"
 #include "testmat.h"
-#include "umat_adapter.h"
 #include "umat_call.h"
 #include <stdlib.h>
 

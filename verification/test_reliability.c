@@ -13,9 +13,8 @@
  * Also umatht_ with a non-finite DTEMDX (found by the fuzzer while fixing these).
  * Then: file:line: key (file: [section]) for every rejection of a material or scene file,
  * printable characters only; reference_fe names the fibre axis in the scene's words. */
-#include "internal.h"
+#include "cartumat.h"
 #include "testmat.h"
-#include "umat_adapter.h"
 #include "umat_call.h"
 #include <stdlib.h>
 #include <sys/wait.h>
@@ -244,11 +243,9 @@ static void class5_orders(void)
     cart_plan pl;
     char err[512];
     CHECK(cart_plan_init(&pl, &p, 0.5, err, sizeof err) == 0, "plan: %s", err);
-    CHECK(cart_z_order(&pl, HUGE_VAL) == 64, "z order at kappa = inf: %d", cart_z_order(&pl, HUGE_VAL));
-    CHECK(cart_z_order(&pl, NAN) == 64, "z order at kappa = NaN: %d", cart_z_order(&pl, NAN));
-    CHECK(cart_z_order(&pl, 1e300) == 64 && cart_z_order(&pl, 1.0) >= 4,
-          "z order at kappa = 1e300: %d", cart_z_order(&pl, 1e300));
-    /* the smallest eigenvalue of C underflows: lambda_min = (1e-170)^2 = 0 */
+    /* the order function itself at kappa = inf / NaN: umat/tests/test_orders.c (white-box);
+     * here, through the public entries: the smallest eigenvalue of C underflows,
+     * lambda_min = (1e-170)^2 = 0 */
     const double F[9] = {1e-170, 0, 0, 0, 1e85, 0, 0, 0, 1e85};
     cart_perm_result r;
     int rc = cart_permeability(&pl, F, 1, &r);

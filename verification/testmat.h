@@ -2,7 +2,6 @@
 #ifndef CART_TESTMAT_H
 #define CART_TESTMAT_H
 #include "cartumat.h"
-#include "sphere.h"
 #include "tensor.h"
 #include "testlib.h"
 #include <string.h>
@@ -43,7 +42,9 @@ static inline void tm_D_of(const cart_plan *pl, const double F[9], double D[6])
 {
     double C[6];
     sym_ata(F, C);
-    sphere_C_in_K(pl, C, D);
+    double Rt[9];   /* C in the K-frame: R_K^T C R_K (R_K's columns e1', e2', K) */
+    mat3_transpose(pl->R_K, Rt);
+    sym_push(Rt, C, D);
     for (int i = 0; i < 3; i++) D[i] -= 1.0;
 }
 

@@ -4,7 +4,6 @@
 #include "biphasic.h"
 #include "cartumat.h"
 #include "tensor.h"
-#include "umat_adapter.h"
 #include <math.h>
 #include <pthread.h>
 #include <stdatomic.h>
@@ -29,7 +28,9 @@ static void bp_fatal(const char *msg)
 {
     char buf[512];
     snprintf(buf, sizeof buf, "ccx_biphasic: %s", msg);
-    cart_umat_fatal(buf);
+    fprintf(stderr, "cartumat: fatal: %s\n", buf);   /* as umat_ stops on bad input */
+    fflush(stderr);
+    exit(3);
 }
 
 /* the slot of element noel (1-based), point npt (1-based); chunks are allocated once and

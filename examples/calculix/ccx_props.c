@@ -12,7 +12,6 @@
 #include "cartumat.h"
 #include "ini.h"
 #include "params_ini.h"
-#include "umat_adapter.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>

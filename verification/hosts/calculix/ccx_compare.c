@@ -27,7 +27,6 @@
 #include "deck.h"
 #include "frd.h"
 #include "tensor.h"
-#include "umat_adapter.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

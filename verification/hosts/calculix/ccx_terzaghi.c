@@ -21,7 +21,6 @@
 #include "cartumat.h"
 #include "deck.h"
 #include "frd.h"
-#include "umat_adapter.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -1,0 +1,22 @@
+# umat/tests/: the white-box tests and the sphere-rule benchmark of umat's internals (they
+# include umat's internal headers, so they live inside umat/; the project's test helpers come
+# from verification/).  Run by make test like every test, also against the amalgamation.
+UMAT_TESTS     := $(patsubst umat/tests/%.c,%,$(wildcard umat/tests/test_*.c))
+UMAT_TEST_BINS := $(addprefix $(BIN)/,$(UMAT_TESTS))
+UMAT_TEST_AMALG:= $(addprefix $(BIN)/amalg/,$(UMAT_TESTS))
+TEST_BINS += $(UMAT_TEST_BINS) $(UMAT_TEST_AMALG)
+
+$(OBJ)/umat/tests/%.o: CFLAGS += -Iumat -Iverification
+$(UMAT_TEST_BINS): $(BIN)/%: $(OBJ)/umat/tests/%.o $(LIBCART)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $^ -o $@ $(LDLIBS)
+$(UMAT_TEST_AMALG): $(BIN)/amalg/%: $(OBJ)/umat/tests/%.o $(LIBCART_AMALG) | $(BIN)/amalg/.programs
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $(filter %.o %.a,$^) -o $@ $(LDLIBS)
+
+# the sphere-rule and permeability benchmark (make bench-sphere, bench-perm, verify-sphere,
+# verify-z: verification/module.mk)
+PROGRAMS += $(BIN)/bench_sphere
+$(BIN)/bench_sphere: $(OBJ)/umat/tests/bench_sphere.o $(LIBCART)
+	@mkdir -p $(dir $@)
+	$(CC) $(LDFLAGS) $^ -o $@ $(LDLIBS)
