@@ -1,5 +1,6 @@
 /* bandlu.c: see bandlu.h. */
 #include "bandlu.h"
+#include "linsol.h"
 #include <nvector/nvector_serial.h>
 #include <stdlib.h>
 #include <string.h>
@@ -84,16 +85,9 @@ static int lsfree(SUNLinearSolver S)
 
 SUNLinearSolver fe_bandlu_new(sunindextype n, fe_stats *st, SUNContext ctx)
 {
-    SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
+    static const fe_linsol_ops ops = {gettype, getid, initialize, setup, solve, lastflag, space, lsfree};
+    SUNLinearSolver S = fe_linsol_new(ctx, &ops);
     if (!S) return NULL;
-    S->ops->gettype = gettype;
-    S->ops->getid = getid;
-    S->ops->initialize = initialize;
-    S->ops->setup = setup;
-    S->ops->solve = solve;
-    S->ops->lastflag = lastflag;
-    S->ops->space = space;
-    S->ops->free = lsfree;
     bandlu *b = calloc(1, sizeof *b);
     if (b) b->ipiv = malloc((size_t)(n > 0 ? n : 1) * sizeof *b->ipiv);
     if (!b || !b->ipiv) {
@@ -174,7 +168,9 @@ static int t_free(SUNLinearSolver S)
 SUNLinearSolver fe_timed_ls_new(SUNLinearSolver inner, fe_stats *st, SUNContext ctx)
 {
     if (!inner) return NULL;
-    SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
+    static const fe_linsol_ops ops = {t_gettype, t_getid, t_initialize, t_setup, t_solve,
+                                      t_lastflag, t_space, t_free};
+    SUNLinearSolver S = fe_linsol_new(ctx, &ops);
     timed *t = S ? malloc(sizeof *t) : NULL;
     if (!S || !t) {
         free(t);
@@ -185,13 +181,5 @@ SUNLinearSolver fe_timed_ls_new(SUNLinearSolver inner, fe_stats *st, SUNContext 
     t->inner = inner;
     t->st = st;
     S->content = t;
-    S->ops->gettype = t_gettype;
-    S->ops->getid = t_getid;
-    S->ops->initialize = t_initialize;
-    S->ops->setup = t_setup;
-    S->ops->solve = t_solve;
-    S->ops->lastflag = t_lastflag;
-    S->ops->space = t_space;
-    S->ops->free = t_free;
     return S;
 }

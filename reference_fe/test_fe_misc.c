@@ -5,6 +5,7 @@
  *  - the LAPACK band LU wrapper (SUNLinearSolver and direct) solves a banded system;
  *  - the hard cases stay finite: a 0.1 s ramp, k0R = 1e-6, |b| = 50 complete; 50 % compression
  *    of the bonded sample stops with a diagnosis after most of the ramp, its CSV finite. */
+#include "test_fe.h"
 #include "bandlu.h"
 #include "run.h"
 #include "testlib.h"
@@ -217,13 +218,7 @@ static void hard(const char *name, const char **sets, int nsets, int must_comple
     if (f) fclose(f);
     CHECK(rows >= 2 && !bad, "%s: %d rows, %d non-finite", name, rows, bad);
     unlink(path);
-    snprintf(path, sizeof path, "%s/fields.pvd", dir);
-    unlink(path);
-    for (int k = 1; k < 10; k++) {
-        snprintf(path, sizeof path, "%s/fields_%04d.vtu", dir, k);
-        unlink(path);
-    }
-    rmdir(dir);
+    fe_test_remove_outputs(dir);
     fe_model_free(&m);
 }
 

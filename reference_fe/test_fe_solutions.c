@@ -8,6 +8,7 @@
  *    the peak; at 0.05 % strain within 0.2 % (the remaining difference is the O(strain)
  *    nonlinearity of the finite-strain model);
  *  - an interrupted/failing run keeps its CSV and says why. */
+#include "test_fe.h"
 #include "biphasic.h"
 #include "run.h"
 #include "testlib.h"
@@ -65,13 +66,7 @@ static int run_scene(fe_scene *sc, fe_model *m, const char *name, double *t, dou
     }
     if (f) fclose(f);
     unlink(path);
-    snprintf(path, sizeof path, "%s/fields.pvd", dir);
-    unlink(path);
-    for (int k = 1; k < 10; k++) {
-        snprintf(path, sizeof path, "%s/fields_%04d.vtu", dir, k);
-        unlink(path);
-    }
-    rmdir(dir);
+    fe_test_remove_outputs(dir);
     return n;
 }
 

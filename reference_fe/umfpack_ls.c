@@ -1,5 +1,6 @@
 /* umfpack_ls.c: see umfpack_ls.h. */
 #include "umfpack_ls.h"
+#include "linsol.h"
 #ifdef FE_HAVE_KLU
 #include <nvector/nvector_serial.h>
 #include <stdlib.h>
@@ -123,16 +124,9 @@ static int lsfree(SUNLinearSolver S)
 
 SUNLinearSolver fe_umfpack_new(sunindextype n, fe_stats *st, SUNContext ctx)
 {
-    SUNLinearSolver S = SUNLinSolNewEmpty(ctx);
+    static const fe_linsol_ops ops = {gettype, getid, initialize, setup, solve, lastflag, space, lsfree};
+    SUNLinearSolver S = fe_linsol_new(ctx, &ops);
     if (!S) return NULL;
-    S->ops->gettype = gettype;
-    S->ops->getid = getid;
-    S->ops->initialize = initialize;
-    S->ops->setup = setup;
-    S->ops->solve = solve;
-    S->ops->lastflag = lastflag;
-    S->ops->space = space;
-    S->ops->free = lsfree;
     umf *u = calloc(1, sizeof *u);
     if (u) u->tmp = malloc((size_t)(n > 0 ? n : 1) * sizeof *u->tmp);
     if (!u || !u->tmp) {
