@@ -82,3 +82,12 @@ TEST_BINS += $(BIN)/test_layout
 $(BIN)/test_layout: verification/test_layout.sh Makefile
 	@mkdir -p $(dir $@)
 	sed -e 's|@EXPORTS@|$(UMAT_EXPORTS)|' $< > $@ && chmod +x $@
+
+# What each effect costs and what it changes (README block effects): the thesis scene with one
+# effect switched off at a time.
+BENCH_TARGETS += bench-effects
+.PHONY: bench-effects
+bench-effects: $(BIN)/reference_fe
+	mkdir -p out/bench
+	$(PYTHON) verification/fe_effects.py --reference-fe $(BIN)/reference_fe --out out/bench/effects.md > /dev/null
+	$(PYTHON) verification/readme_block.py README.md effects out/bench/effects.md
