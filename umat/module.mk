@@ -25,7 +25,8 @@ $(OBJ)/gen/gauss_table.o: CFLAGS += -Iumat
 $(UMAT_OBJ): CFLAGS += -fPIC -Iumat
 
 # the headers umat exports to the rest of the project (the list: UMAT_EXPORTS, top Makefile)
-$(GEN)/include/%.h: umat/%.h
+# (a static pattern rule: the copies are targets of their own, not intermediate files to delete)
+$(UMAT_EXPORT_HDRS): $(GEN)/include/%.h: umat/%.h
 	@mkdir -p $(dir $@)
 	cp $< $@
 
