@@ -113,20 +113,11 @@ int cart_umat_mode(const char *cmname, size_t len)
 
 void cart_umat_pack(int ntens, const double *v6, const double *m36, double *stress, double *ddsdde)
 {
-    static const int map4[4] = {0, 1, 2, 3};
-    if (ntens == 6) {   /* 3-D: the Voigt order is ours, a transposing copy */
-        if (stress) memcpy(stress, v6, 6 * sizeof *v6);
-        for (int a = 0; a < 6; a++)
-            for (int b = 0; b < 6; b++) ddsdde[a + 6 * b] = m36[6 * a + b];
-        return;
-    }
+    /* NTENS = 4 (11, 22, 33, 12) is the leading block of our Voigt order 11, 22, 33, 12, 13, 23,
+     * so both sizes are the same transposing copy (DDSDDE column-major out) */
     for (int a = 0; a < ntens; a++) {
-        int I = ntens == 6 ? a : map4[a];
-        if (stress) stress[a] = v6[I];
-        for (int b = 0; b < ntens; b++) {
-            int J = ntens == 6 ? b : map4[b];
-            ddsdde[a + ntens * b] = m36[6 * I + J];   /* column-major out */
-        }
+        if (stress) stress[a] = v6[a];
+        for (int b = 0; b < ntens; b++) ddsdde[a + ntens * b] = m36[6 * a + b];
     }
 }
 

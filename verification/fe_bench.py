@@ -167,7 +167,7 @@ def main():
               "assembly [s] |")
     md.append("|---|---|---|---|---|---|---|---|")
     for nr, nz in lin_meshes:
-        for linear, th in [("band", 1), ("klu", 1), ("band", 2)]:
+        for linear, th in [("band", 1), ("klu", 1), ("umfpack", 1), ("band", 2)]:
             try:
                 r = run(a, nr, nz, rt0, linear, th)
             except SystemExit as e:
@@ -177,7 +177,7 @@ def main():
             lin = re.search(r"linear solver ([0-9.]+) s \(([0-9]+) factorisations ([0-9.]+) ms", tl)
             asm = re.search(r"assembly ([0-9.]+) s", tl)
             md.append("| %d x %d | %d | %s | %d | %.2f | %s | %s | %s |" % (
-                nr, nz, r["unknowns"], "LAPACK band LU" if linear == "band" else "SUNDIALS KLU", th,
+                nr, nz, r["unknowns"], {"band": "LAPACK band LU", "klu": "SUNDIALS KLU", "umfpack": "UMFPACK"}[linear], th,
                 r["wall"], lin.group(1) if lin else "?", lin.group(3) if lin else "?",
                 asm.group(1) if asm else "?"))
     md.append("")

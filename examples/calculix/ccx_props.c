@@ -64,16 +64,16 @@ int main(int argc, char **argv)
     if (thick > 0) p.thickness = thick;
     p.thickness *= scale;
     p.z_bone *= scale;
-    double props[21];
-    if (cart_params_check(&p, err, sizeof err) || cart_params_to_props(&p, props, err, sizeof err)) {
+    double props[21], t[6];
+    if (cart_params_check(&p, err, sizeof err) || cart_params_to_props(&p, props, err, sizeof err) ||
+        cart_params_to_tprops(&p, t, err, sizeof err)) {
         fprintf(stderr, "ccx_props: %s: %s\n", path, err);
         return 2;
     }
+    t[1] *= scale * scale;   /* k0R in deck units */
     printf("*USER MATERIAL, CONSTANTS=21\n");
     for (int k = 0; k < 21; k++)
         printf("%.17g%s", props[k], k == 20 ? "\n" : (k % 8 == 7 ? "\n" : ", "));
-    double t[6] = {p.perm_model, p.k0R * scale * scale, p.perm_M, p.kappa, p.depth_k,
-                   p.z_order ? (double)p.z_order : p.z_tol};
     printf("*USER MATERIAL, TYPE=THERMAL, CONSTANTS=6\n");
     for (int k = 0; k < 6; k++) printf("%.17g%s", t[k], k == 5 ? "\n" : ", ");
     printf("*DEPVAR\n%d\n", CART_NSTATV_UMATHT);

@@ -15,7 +15,6 @@ Runs (cached: a case whose summary.txt exists is not rerun) and reports in markd
 Writes the markdown to stdout and to OUT/bench.md.
 """
 import argparse
-import csv
 import os
 import re
 import subprocess
@@ -24,6 +23,8 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, HERE)
+from series import at, series  # noqa: E402
 PY = "/usr/bin/python3"
 HOST = os.path.join(REPO, "examples", "fenicsx", "biphasic.py")
 THESIS = os.path.join(REPO, "examples", "thesis_unconfined.ini")
@@ -114,22 +115,6 @@ def run_case(c, out):
         rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT, cwd=REPO)
     sys.stderr.write("bench: %s rc %d, %.0f s\n" % (c["name"], rc, time.time() - t0))
     return d
-
-
-def series(d):
-    rows = []
-    with open(os.path.join(d, "series.csv")) as f:
-        for r in csv.reader(line for line in f if not line.startswith("#")):
-            if r and r[0] != "time_s":
-                rows.append([float(x) for x in r])
-    return rows
-
-
-def at(rows, t, col):
-    for r in rows:
-        if abs(r[0] - t) < 1e-9 * max(1, t):
-            return r[col]
-    return float("nan")
 
 
 def summ(d):

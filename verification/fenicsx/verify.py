@@ -13,7 +13,6 @@ Each check prints PASS/FAIL; the last line is "N passed, N failed"; exit 1 on an
     names the cell / point / J, series.csv keeps its rows
 Environment: REFERENCE_FE (default build/bin/reference_fe), CARTUMAT_LIB.
 """
-import csv
 import os
 import re
 import subprocess
@@ -22,6 +21,8 @@ import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, HERE)
+from series import at, series  # noqa: E402
 PY = "/usr/bin/python3"
 HOST = os.path.join(REPO, "examples", "fenicsx", "biphasic.py")
 THESIS = os.path.join(REPO, "examples", "thesis_unconfined.ini")
@@ -41,22 +42,6 @@ def check(name, ok, detail=""):
 def run(cmd, **kw):
     p = subprocess.run(cmd, capture_output=True, text=True, cwd=REPO, **kw)
     return p.returncode, p.stdout, p.stderr
-
-
-def series(d):
-    rows = []
-    with open(os.path.join(d, "series.csv")) as f:
-        for r in csv.reader(line for line in f if not line.startswith("#")):
-            if r and r[0] != "time_s":
-                rows.append([float(x) for x in r])
-    return rows
-
-
-def at(rows, t, col):
-    for r in rows:
-        if abs(r[0] - t) < 1e-9 * max(1, t):
-            return r[col]
-    return float("nan")
 
 
 def main():
