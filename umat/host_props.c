@@ -51,6 +51,9 @@ static int apply_defaults(ini_doc *doc, const char *section, const char *default
         else if (ini_set(doc, section, key, val)) {
             snprintf(err, errlen, "host defaults: out of memory");
             return CART_E_PARAM;
+        } else {
+            ini_find(doc, section, key)->line = INI_LINE_HOST;   /* name it in messages */
+            ini_find(doc, section, key)->used = 0;
         }
     }
     return CART_OK;

@@ -40,6 +40,9 @@ static void verror(const ini_doc *doc, const ini_kv *kv, const char *section, co
     int k;
     if (kv && kv->line == 0)
         k = snprintf(err, errlen, "command line (--set): %s: ", kv->key);
+    else if (kv && kv->line < 0)   /* INI_LINE_HOST: a default the host program supplied */
+        k = snprintf(err, errlen, "%s: [%s] %s (host default): ", doc->path,
+                     kv->section ? kv->section : "", kv->key);
     else if (kv)
         k = snprintf(err, errlen, "%s:%d: %s: ", doc->path, kv->line, kv->key);
     else if (key && *key)

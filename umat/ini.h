@@ -5,9 +5,11 @@
 #define CART_INI_H
 #include <stddef.h>
 
+#define INI_LINE_HOST (-1)
+
 typedef struct ini_kv {
     char *section, *key, *value;
-    int line;
+    int line;         /* 1-based; 0 = set on the command line (--set); INI_LINE_HOST = a host default */
     int used;
 } ini_kv;
 

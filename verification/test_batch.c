@@ -192,6 +192,16 @@ static void check_ini(void)
     fclose(f);
     rc = cart_props_from_ini(path, "material", NULL, props, tprops, err, sizeof err);
     CHECK(rc == CART_E_PARAM && strstr(err, path) && strstr(err, "nu0"), "range error: '%s'", err);
+    /* a bad host default is reported as the host's, not as the user's file or command line */
+    f = fopen(path, "w");
+    if (!f) return;
+    fprintf(f, "[material]\nnu0 = 0.2\n");
+    fclose(f);
+    rc = cart_props_from_ini(path, "material", "depth_axis = 7\n", props, tprops, err, sizeof err);
+    CHECK(rc == CART_E_PARAM && strstr(err, "depth_axis (host default)") && strstr(err, path),
+          "bad host default: '%s'", err);
+    rc = cart_props_from_ini(path, "material", "no_such_key = 1\n", props, tprops, err, sizeof err);
+    CHECK(rc == CART_E_PARAM && strstr(err, "no_such_key (host default)"), "unknown host default: '%s'", err);
     rc = cart_props_from_ini(path, "fenics", NULL, props, tprops, err, sizeof err);
     CHECK(rc == CART_E_PARAM && strstr(err, "[fenics]"), "missing section: '%s'", err);
     remove(path);

@@ -93,12 +93,8 @@ int main(void)
 {
     /* no CARTUMAT_QUIET: the banner's pthread_once races too (one line on stderr) */
     cart_params p;
-    tm_params(&p, 0.0, NULL);
-    p.depth_comp = 1;
-    p.depth_b = 1;
-    p.sphere_tol = 1e-6;
     char err[256];
-    CHECK(cart_params_to_props(&p, props, err, sizeof err) == 0, "props: %s", err);
+    CHECK(tm_depth_model(&p, props) == 0, "props of the depth model");
     p.perm_model = CART_PERM_FIBRE;
     CHECK(cart_plan_init(&shared, &p, 0.5, err, sizeof err) == 0, "shared plan: %s", err);
     pthread_barrier_init(&start, NULL, NTH);

@@ -35,12 +35,7 @@ int main(void)
 {
     setenv("CARTUMAT_QUIET", "1", 1);
     cart_params p;
-    tm_params(&p, 0.0, NULL);
-    p.depth_comp = 1;
-    p.depth_b = 1;
-    p.sphere_tol = 1e-6;
-    char err[256];
-    CHECK(cart_params_to_props(&p, props, err, sizeof err) == 0, "props: %s", err);
+    CHECK(tm_depth_model(&p, props) == 0, "props of the depth model");
     for (int k = 0; k < NPT; k++) {
         setup(&serial[k], k);
         setup(&par[k], k);

@@ -16,6 +16,20 @@ static inline void tm_params(cart_params *p, double b, const double K[3])
     p->z_tol = 1e-12;
 }
 
+/* the thesis depth model (composition profiles, b(xi)) at sphere_tol 1e-6, and its PROPS: the
+ * material of the thread tests */
+static inline int tm_depth_model(cart_params *p, double props[21])
+{
+    char err[256];
+    tm_params(p, 0.0, NULL);
+    p->depth_comp = 1;
+    p->depth_b = 1;
+    p->sphere_tol = 1e-6;
+    int rc = cart_params_to_props(p, props, err, sizeof err);
+    if (rc) fprintf(stderr, "props: %s\n", err);
+    return rc;
+}
+
 static inline int tm_plan(cart_plan *pl, const cart_params *p, double xi)
 {
     char err[512];

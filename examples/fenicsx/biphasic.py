@@ -413,14 +413,6 @@ class Biphasic:
                                     (d == 0 and x + 2 * e > self.R) else 1.0) for d in range(3)])
         P = np.array(pts, dtype=float)
         tree = dolfinx.geometry.BoundingBoxTree(self.mesh, 3)
-        cand = dolfinx.geometry.compute_collisions(tree, P)
-        coll = dolfinx.geometry.compute_colliding_cells(self.mesh, cand, P)
-        found, cells = [], []
-        for i in range(P.shape[0]):
-            c = coll.links(i)
-            if len(c):
-                found.append(i)
-                cells.append(c[0])
         # bulge probes: lateral surface at mid-height, +x, -x, +y, -y (NaN outside the sector)
         Rb = self.R * (1 - 1e-9)
         nb = P.shape[0]
