@@ -11,6 +11,7 @@
 #include "umat_adapter.h"
 #include <math.h>
 #include <pthread.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -39,10 +40,64 @@ void cart_umat_fatal(const char *msg)
     exit(3);
 }
 
-int cart_umat_point(const double *props, int nprops, double *statev, int nstatv,
-                    const double *coords, const double *dfgrd1, int frame, cart_result *res,
-                    char *err, size_t errlen)
+/* Checksum of the cache slots from the depth to the end of the plan (the PROPS are compared
+ * exactly): catches a host that interpolates or edits state variables.  Four independent
+ * multiply-xor lanes over the bits; < 2^52, so it is stored exactly as a double. */
+#define CACHE_SUMMED (CART_SVC_PROPS - CART_SVC_XI)
+_Static_assert(CACHE_SUMMED % 4 == 0, "four lanes");
+double cart_umat_cache_sum(const double *c)
 {
+    uint64_t h0 = 0x9e3779b97f4a7c15u, h1 = 0xc2b2ae3d27d4eb4fu, h2 = 0x165667b19e3779f9u,
+             h3 = 0x27d4eb2f165667c5u, w[4];
+    for (const double *v = c + CART_SVC_XI; v < c + CART_SVC_PROPS; v += 4) {
+        memcpy(w, v, sizeof w);
+        h0 = (h0 ^ w[0]) * 0x100000001b3u;
+        h1 = (h1 ^ w[1]) * 0x100000001b3u;
+        h2 = (h2 ^ w[2]) * 0x100000001b3u;
+        h3 = (h3 ^ w[3]) * 0x100000001b3u;
+    }
+    uint64_t x = h0 ^ (h1 >> 17) ^ (h2 << 11) ^ (h3 >> 29);
+    return (double)(x >> 12);
+}
+
+/* The plan of this point from the STATEV cache if it was built from these PROPS at this depth
+ * (1), else 0. */
+static int cache_load(const double *props, int nprops, const double *statev, int nstatv,
+                      cart_plan *plan, double *phishom)
+{
+    if (nstatv < CART_NSTATV_CACHE || nprops != CART_NPROPS) return 0;
+    const double *c = statev + CART_SV_CACHE;
+    if (c[CART_SVC_TAG] != CART_SVC_TAG_VALUE || statev[CART_SV_XISET] != 1.0 ||
+        memcmp(&c[CART_SVC_XI], &statev[CART_SV_XI], sizeof(double)) ||
+        memcmp(&c[CART_SVC_PROPS], props, CART_NPROPS * sizeof(double)) ||
+        c[CART_SVC_SUM] != cart_umat_cache_sum(c))
+        return 0;
+    cart_plan_load(plan, c + CART_SVC_PLAN);
+    *phishom = c[CART_SVC_PHISHOM];
+    return 1;
+}
+
+static void cache_store(const double *props, double *statev, int nstatv, const cart_plan *plan,
+                        double phishom)
+{
+    if (nstatv < CART_NSTATV_CACHE) return;
+    double *c = statev + CART_SV_CACHE;
+    c[CART_SVC_XI] = statev[CART_SV_XI];
+    c[CART_SVC_PHISHOM] = phishom;
+    memcpy(&c[CART_SVC_PROPS], props, CART_NPROPS * sizeof(double));
+    cart_plan_store(plan, c + CART_SVC_PLAN);
+    c[CART_SVC_SUM] = cart_umat_cache_sum(c);
+    c[CART_SVC_TAG] = CART_SVC_TAG_VALUE;
+}
+
+/* PROPS -> plan: checked parameters, the depth set once from COORDS, the plan built (or
+ * taken from the STATEV cache, where the host gave its slots) */
+static int point_plan(const double *props, int nprops, double *statev, int nstatv,
+                      const double *coords, cart_plan *plan, double *phishom, char *err,
+                      size_t errlen)
+{
+    if (nstatv >= CART_NSTATV_MIN && cache_load(props, nprops, statev, nstatv, plan, phishom))
+        return CART_OK;
     cart_params p;
     int rc = cart_params_from_props(&p, props, nprops, err, errlen);
     if (rc) return rc;
@@ -55,8 +110,20 @@ int cart_umat_point(const double *props, int nprops, double *statev, int nstatv,
         statev[CART_SV_XI] = cart_depth_from_coords(&p, coords);
         statev[CART_SV_XISET] = 1.0;
     }
+    rc = cart_plan_build(plan, &p, statev[CART_SV_XI], err, errlen);   /* p checked above */
+    if (rc) return rc;
+    *phishom = p.phi0R + p.phi1R;
+    cache_store(props, statev, nstatv, plan, *phishom);
+    return CART_OK;
+}
+
+int cart_umat_point(const double *props, int nprops, double *statev, int nstatv,
+                    const double *coords, const double *dfgrd1, int frame, cart_result *res,
+                    char *err, size_t errlen)
+{
     cart_plan plan;
-    rc = cart_plan_build(&plan, &p, statev[CART_SV_XI], err, errlen);   /* p checked above */
+    double phishom;
+    int rc = point_plan(props, nprops, statev, nstatv, coords, &plan, &phishom, err, errlen);
     if (rc) return rc;
     double F[9];
     for (int i = 0; i < 3; i++)
@@ -74,7 +141,7 @@ int cart_umat_point(const double *props, int nprops, double *statev, int nstatv,
         out[CART_SV_PHIS] = plan.phisR;
         out[CART_SV_B] = plan.dens.b;
         for (int k = 0; k < 3; k++) out[CART_SV_K + k] = plan.R_K[3 * k + 2];
-        out[CART_SV_PHISHOM] = p.phi0R + p.phi1R;
+        out[CART_SV_PHISHOM] = phishom;
         for (int k = CART_SV_J; k < CART_NSTATV_MAX && k < nstatv; k++) statev[k] = out[k];
     } else {
         /* a finite fallback tangent: the reference-state one; where even that is not finite
@@ -103,11 +170,12 @@ int cart_umat_mode(const char *cmname, size_t len)
     }
     /* CalculiX strips its ABAQUS / ABAQUSNL routing prefix for the UMAT but passes the
      * full material name to UMATHT: skip it here so both see the same mode */
+    /* buf is zero-filled past the name, so fixed-length memcmp (inlined) cannot over-read */
     const char *s = buf;
-    if (!strncmp(s, "ABAQUSNL", 8)) s += 8;
-    else if (!strncmp(s, "ABAQUS", 6)) s += 6;
-    if (!strncmp(s, "CART_TL", 7)) return CART_FRAME_MATERIAL;
-    if (!strncmp(s, "CART_NL", 7)) return CART_FRAME_ROTATED;
+    if (!memcmp(s, "ABAQUSNL", 8)) s += 8;
+    else if (!memcmp(s, "ABAQUS", 6)) s += 6;
+    if (!memcmp(s, "CART_TL", 7)) return CART_FRAME_MATERIAL;
+    if (!memcmp(s, "CART_NL", 7)) return CART_FRAME_ROTATED;
     return CART_FRAME_SPATIAL;
 }
 
@@ -115,10 +183,20 @@ void cart_umat_pack(int ntens, const double *v6, const double *m36, double *stre
 {
     /* NTENS = 4 (11, 22, 33, 12) is the leading block of our Voigt order 11, 22, 33, 12, 13, 23,
      * so both sizes are the same transposing copy (DDSDDE column-major out) */
-    for (int a = 0; a < ntens; a++) {
-        if (stress) stress[a] = v6[a];
-        for (int b = 0; b < ntens; b++) ddsdde[a + ntens * b] = m36[6 * a + b];
-    }
+    if (ntens == 6) {   /* the common case written out: a quarter of the loop's instructions */
+        for (int a = 0; a < 6; a++) {
+            const double *row = m36 + 6 * a;
+            ddsdde[a] = row[0];
+            ddsdde[a + 6] = row[1];
+            ddsdde[a + 12] = row[2];
+            ddsdde[a + 18] = row[3];
+            ddsdde[a + 24] = row[4];
+            ddsdde[a + 30] = row[5];
+        }
+    } else
+        for (int a = 0; a < ntens; a++)
+            for (int b = 0; b < ntens; b++) ddsdde[a + ntens * b] = m36[6 * a + b];
+    if (stress) memcpy(stress, v6, (size_t)ntens * sizeof *stress);
 }
 
 void umat_(CART_UMAT_ARGS)

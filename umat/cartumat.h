@@ -338,6 +338,27 @@ enum {
 #define CART_NSTATV_UMATHT 23   /* NSTATV needed when UMATHT reads the hand-over */
 #define CART_NSTATV_MIN 2
 
+/* The optional plan cache (NSTATV >= CART_NSTATV_CACHE).  Every umat_ call otherwise unpacks
+ * and checks PROPS and builds its plan (density normalisation, depth scaling, rule orders)
+ * again; with these slots the plan of the point is kept with the PROPS and depth it was built
+ * from and reused while both are bit for bit the same and the stored values pass their
+ * checksum.  It lives in the host's per-point state, not in the library: no global state,
+ * safe from any number of threads.  Offsets from CART_SV_CACHE: */
+#define CART_NPROPS 21
+#define CART_PLAN_NVALUES 42
+enum {
+    CART_SVC_TAG = 0,        /* CART_SVC_TAG_VALUE once filled (0 after a host zeroes STATEV) */
+    CART_SVC_SUM = 1,        /* checksum of XI .. the end of the plan (an integer < 2^52) */
+    CART_SVC_XI = 2,         /* the depth the plan was built for */
+    CART_SVC_PHISHOM = 3,    /* phi_sR,hom of the PROPS */
+    CART_SVC_PLAN = 4,       /* the plan, CART_PLAN_NVALUES values */
+    CART_SVC_PROPS = CART_SVC_PLAN + CART_PLAN_NVALUES,   /* the PROPS, CART_NPROPS values */
+    CART_SVC_N = CART_SVC_PROPS + CART_NPROPS
+};
+#define CART_SV_CACHE CART_NSTATV_MAX
+#define CART_NSTATV_CACHE (CART_SV_CACHE + CART_SVC_N)   /* 90 */
+#define CART_SVC_TAG_VALUE 1000001.0   /* 1e6 + the cache layout version */
+
 /* The host convention a CMNAME selects: enum cart_frame ("CART_TL..." material, "CART_NL..."
  * rotated, anything else spatial; CalculiX's ABAQUS / ABAQUSNL prefix is skipped). */
 int cart_umat_mode(const char *cmname, size_t len);

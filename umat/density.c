@@ -1,5 +1,6 @@
 /* density.c: see density.h. */
 #include "density.h"
+#include "fastmath.h"
 
 double dawson(double x)
 {
@@ -65,8 +66,10 @@ void density_init(cart_density *d, double b)
         return;
     }
     if (a > 0.0) {
-        /* I0s = e^(-a) I_0 = D(sqrt a) / sqrt a;  rho = exp(-a sin^2) / (4 pi I0s) */
-        double sa = sqrt(a), I0s = dawson(sa) / sa;
+        /* I0s = e^(-a) I_0 = D(sqrt a) / sqrt a;  rho = exp(-a sin^2) / (4 pi I0s).  The
+         * table Dawson (2.3e-16 relative) rather than the series: every umat_ call builds a
+         * plan, and the series took ~800 instructions of it */
+        double sa = sqrt(a), I0s = fm_dawson(sa) / sa;
         d->norm = 1.0 / (4.0 * M_PI * I0s);
         if (a < 2.0) moments_series(a, &d->E2, &d->E4);
         else moments_closed(a, 1.0 / I0s, &d->E2, &d->E4);

@@ -19,6 +19,12 @@ double cart_k0R_at(const cart_params *p, double phisR_xi, double phis_hom);
 int cart_params_check_keys(const cart_params *p, const char **keys, char *err, size_t errlen);
 /* cart_plan_init without the parameter checks, for parameters already checked */
 int cart_plan_build(cart_plan *pl, const cart_params *p, double xi, char *err, size_t errlen);
+/* A plan as CART_PLAN_NVALUES doubles and back (the UMAT's plan cache in STATEV, cartumat.h):
+ * load(store(pl)) == pl byte for byte (test_plan_cache) */
+void cart_plan_store(const cart_plan *pl, double *v);
+void cart_plan_load(cart_plan *pl, const double *v);
+/* the checksum of a filled STATEV plan cache c = statev + CART_SV_CACHE (abaqus_umat.c) */
+double cart_umat_cache_sum(const double *c);
 /* the order of the sphere rules from the tolerance (sphere_order.c) */
 void cart_sphere_order(const cart_params *p, double b, cart_plan *plan);
 /* Gauss points in Theta for the structure integral at anisotropy kappa of C */

@@ -450,7 +450,7 @@ int cart_params_warnings(const cart_params *p, char *buf, size_t len)
 }
 
 /* ---------------------------------------------------------------- PROPS */
-#define NPROPS_CART 21
+#define NPROPS_CART CART_NPROPS
 
 /* the README name of a slot: the first row bound to it */
 static const char *slot_key(int props)

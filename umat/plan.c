@@ -202,3 +202,31 @@ int cart_perm_plan_init(cart_plan *pl, const cart_params *p, double phi1R, doubl
     d.b = b;
     return plan_orientation_perm(pl, &d, b, phisR_hom, err, errlen);
 }
+
+/* ------------------------------------------------------------------ the plan as STATEV values
+ * Every field of cart_plan once, in one list, so that storing and loading cannot disagree.
+ * Integers are stored as their (exact) double values: the slots stay ordinary finite numbers
+ * for a host that prints, averages or checks its state variables. */
+#define PLAN_FIELDS(X)                                                                        \
+    X(xi) X(phi0R) X(phi1R) X(phisR) X(alpha) X(a1) X(a2) X(beta) X(penalty_w) X(J_crit)      \
+    X(r) X(q2) X(c_fib) X(c1b) X(R_K[0]) X(R_K[1]) X(R_K[2]) X(R_K[3]) X(R_K[4]) X(R_K[5])   \
+    X(R_K[6]) X(R_K[7]) X(R_K[8]) X(dens.a) X(dens.norm) X(dens.E2) X(dens.E4) X(dens.b)       \
+    X(sphere) X(n_theta) X(n_phi) X(phi_adapt) X(tol) X(theta_piece) X(n_design) X(clip)      \
+    X(perm_model) X(k0R) X(perm_M) X(kappa) X(z_digits) X(z_fixed)
+#define PLAN_COUNT_ONE(f) +1
+_Static_assert(0 PLAN_FIELDS(PLAN_COUNT_ONE) == CART_PLAN_NVALUES, "CART_PLAN_NVALUES");
+
+void cart_plan_store(const cart_plan *pl, double *v)
+{
+#define PLAN_STORE(f) *v++ = (double)pl->f;
+    PLAN_FIELDS(PLAN_STORE)
+#undef PLAN_STORE
+}
+
+void cart_plan_load(cart_plan *pl, const double *v)
+{
+    memset(pl, 0, sizeof *pl);   /* padding as cart_plan_build leaves it */
+#define PLAN_LOAD(f) pl->f = _Generic(pl->f, int: (int)*v, default: *v); v++;
+    PLAN_FIELDS(PLAN_LOAD)
+#undef PLAN_LOAD
+}

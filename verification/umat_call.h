@@ -5,7 +5,7 @@
 #include <string.h>
 
 typedef struct {
-    double stress[6], statev[23], ddsdde[36], pnewdt;
+    double stress[6], statev[CART_NSTATV_CACHE], ddsdde[36], pnewdt;
     double coords[3];
     double F[9];          /* row-major; passed column-major as DFGRD1 */
     int ntens, nstatv;

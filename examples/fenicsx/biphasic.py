@@ -160,6 +160,9 @@ class Biphasic:
         self.F_expr = dolfinx.fem.Expression(F, self.qpts)
         Xq = dolfinx.fem.Expression(ufl.SpatialCoordinate(msh), self.qpts).eval(self.cells)
         self.Xq = np.ascontiguousarray(Xq.reshape(-1, 3))
+        # per-point STATEV with the plan cache: the depth is read from Xq once and each
+        # point's plan is reused between calls (same answers, less time per call)
+        self.statev = self.mat.new_statev(self.Xq.shape[0], cache=True)
         self.Jq = None
         # post-processing forms (cell means on DG0)
         T0 = dolfinx.fem.TensorFunctionSpace(msh, ("DQ", 0))
@@ -263,7 +266,7 @@ class Biphasic:
         Fq = self.F_expr.eval(self.cells).reshape(-1, 3, 3)
         self.tm["expression"] += time.perf_counter() - t0
         t0 = time.perf_counter()
-        S, D, _ = self.mat.stress(Fq, self.Xq)
+        S, D, _ = self.mat.stress(Fq, self.Xq, statev=self.statev)
         perm = self.mat.permeability(Fq, self.Xq, tangent=tangent)
         self.tm["material"] += time.perf_counter() - t0
         self.tm["material_calls"] += 2 * Fq.shape[0]

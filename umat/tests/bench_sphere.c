@@ -432,6 +432,16 @@ int main(int argc, char **argv)
         n++;
     }
     double t_umat = (now() - t0) / n * 1e9;
+    /* the same with the plan cache in STATEV (umat/README.md): the first call fills it */
+    io.nstatv = CART_NSTATV_CACHE;
+    n = 0;
+    t0 = now();
+    while (now() - t0 < budget * 4) {
+        io.pnewdt = 1e30;
+        umat_call(&io, props, 21);
+        n++;
+    }
+    double t_cached = (now() - t0) / n * 1e9;
     cart_plan pl;
     tm_plan(&pl, &p, 0.5);
     double t_kernel = time_call(&pl, defs[0].F, budget * 4);
@@ -444,8 +454,10 @@ int main(int argc, char **argv)
     }
     double t_perm = (now() - t0) / n * 1e9;
     printf("\nHost view (thesis depth model, xi = 0.5, unconfined 15%%, tol 1e-6): umat_ call %.0f ns "
-           "(kernel alone %.0f ns; the rest is PROPS unpacking, checks and the plan), "
+           "(kernel alone %.0f ns, %.2fx; the rest is PROPS unpacking, checks and the plan); with "
+           "the plan cache in STATEV (NSTATV %d) %.0f ns (%.2fx the kernel); "
            "permeability hook with tangent (z_tol 1e-8, %d directions) %.0f ns.\n",
-           t_umat, t_kernel, kr.sphere_points, t_perm);
+           t_umat, t_kernel, t_umat / t_kernel, CART_NSTATV_CACHE, t_cached, t_cached / t_kernel,
+           kr.sphere_points, t_perm);
     return 0;
 }

@@ -449,6 +449,16 @@ def test_errors(T, args, tmp):
          "statev: second call keeps the depth of the first (X ignored)")
     T.ok(np.allclose(sv[:, 2], np.linalg.det(Fs2), rtol=1e-14)
          and np.array_equal(sv[:, 7:16], Fs2.reshape(n, 9)), "statev: updated in place (J, F)")
+    # --- the plan cache (NSTATV_CACHE columns): filled at the first call, same bits
+    svc = dm.new_statev(n, cache=True)
+    T.ok(svc.shape == (n, cartumat.NSTATV_CACHE), "new_statev(cache=True) shape")
+    Sc1, Dc1, Wc1 = dm.stress(Fs, X1, statev=svc)
+    T.ok(np.all(svc[:, cartumat.NSTATV] == 1000001.0),
+         "plan cache filled (its tag in column %d)" % cartumat.NSTATV)
+    Sc2, Dc2, Wc2 = dm.stress(Fs2, X2, statev=svc)
+    T.ok(bits_equal(Sc1, S1) and bits_equal(Dc1, D1) and bits_equal(Wc1, W1)
+         and bits_equal(Sc2, S2) and np.array_equal(svc[:, :cartumat.NSTATV], sv),
+         "plan cache: the same bits as without it, twice")
     sv2 = dm.new_statev(n)
     sv2[:, 0] = 0.9
     sv2[:, 1] = 1.0                              # depth set by the user

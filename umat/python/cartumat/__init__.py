@@ -21,12 +21,13 @@ import numpy as np
 __all__ = [
     "load", "default_library_path", "CartError", "ParamError", "InadmissibleError", "Material",
     "Perm", "voigt_to_tensor", "tensor_to_voigt", "new_statev", "status_name",
-    "NPROPS", "NTPROPS", "NSTATV", "MODES",
+    "NPROPS", "NTPROPS", "NSTATV", "NSTATV_CACHE", "MODES",
 ]
 
 NPROPS = 21        # Abaqus PROPS of umat_
 NTPROPS = 6        # thermal PROPS of umatht_
 NSTATV = 23        # STATEV per point (23: the full UMATHT hand-over)
+NSTATV_CACHE = 90  # STATEV per point with the plan cache (umat/README.md): same answers, faster
 MODES = ("CART", "CART_TL", "CART_NL")
 _ERRLEN = 512
 
@@ -311,9 +312,10 @@ class Material:
         return "<cartumat.Material mode=%s%s%s>" % (
             self.mode, src, "" if self.tprops is not None else " (no permeability)")
 
-    def new_statev(self, n):
-        """Zeros (n, 23): a fresh STATEV array for stress(..., statev=)."""
-        return new_statev(n)
+    def new_statev(self, n, cache=False):
+        """Zeros (n, 23), or (n, 90) with the plan cache: a fresh STATEV array for
+        stress(..., statev=)."""
+        return new_statev(n, cache)
 
     def _validate(self):
         # one point at the reference state through the very path of every later call: invalid
@@ -427,9 +429,10 @@ _VJ = (0, 1, 2, 1, 2, 2)
 _T2V = np.array([[0, 3, 4], [3, 1, 5], [4, 5, 2]])
 
 
-def new_statev(n):
-    """Zeros (n, 23) float64: STATEV kept by the caller between stress() calls."""
-    return np.zeros((int(n), NSTATV))
+def new_statev(n, cache=False):
+    """Zeros (n, 23) float64: STATEV kept by the caller between stress() calls; with
+    cache=True (n, 90), whose last 67 columns keep each point's plan between calls."""
+    return np.zeros((int(n), NSTATV_CACHE if cache else NSTATV))
 
 
 def voigt_to_tensor(v):
