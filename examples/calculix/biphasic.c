@@ -73,7 +73,11 @@ void __wrap_umat_(CART_UMAT_ARGS)
         statev[BP_SV_BETA] = statev[CART_SV_J];
     }
     double pnew_in = *pnewdt;
+    /* umat_ sees only its own 23 slots: ours (24, 25) sit where its plan cache would go */
+    int nstatv_own = CART_NSTATV_MAX, *nstatv_deck = nstatv;
+    nstatv = &nstatv_own;
     __real_umat_(CART_UMAT_ARGNAMES);
+    nstatv = nstatv_deck;
     double *slot = bp_slot(*noel, *npt);
     if (*pnewdt != pnew_in && *pnewdt > 0) return;   /* cut back requested: nothing to add */
     /* F row-major from the column-major DFGRD1 */
