@@ -5,8 +5,11 @@
  *   - no crash, no sanitizer report (the build has ASan + UBSan incl. float-cast-overflow);
  *   - invalid PROPS / NTENS / NSTATV end in cart_umat_fatal -> xit_ (counted: "fatal");
  *   - otherwise either PNEWDT < 1 (inadmissible: STRESS unchanged, DDSDDE finite), or PNEWDT
- *     untouched and STRESS, DDSDDE, SSE and every STATEV written finite.
- * Input layout (verification/fuzz/README.md): 5 selector bytes, then 21 + 9 + 3 + 2 doubles. */
+ *     untouched and STRESS, DDSDDE, SSE and every STATEV written finite;
+ *   - with the plan cache (NSTATV 90, selector bit 4): a second call, after one cache slot
+ *     is overwritten by a fuzzed value (or none), gives the first call's bits.
+ * Input layout (verification/fuzz/README.md): 5 selector bytes, then 21 + 9 + 3 + 2 doubles,
+ * then 1 byte: the cache slot to overwrite. */
 #include "cartumat.h"
 #include "fuzz_common.h"
 
@@ -34,6 +37,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         nshr = (int)((b_nt >> 1) & 3);
     }
     int nstatv = b_ns % 40;          /* 0..39: below 2 is a rejection, 23 the full hand-over */
+    int cached = (b_fl & 4) != 0;
+    if (cached) nstatv = CART_NSTATV_CACHE;
     int nprops = b_np < 240 ? 21 : (int)b_np - 230;
     static const char *const names[] = {"CART", "CART_TL", "CART_NL", "ABAQUSNLCART_NL",
                                         "ABAQUSCART_TL", "cart_tl", ""};
@@ -55,11 +60,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     double pnewdt_in = (b_fl & 1) ? -1.0 : 1.0;   /* CalculiX passes -1 */
     double xi0 = fz_f64(&in, 0.5);
     double sv_in = fz_f64(&in, 0.0);
+    uint8_t b_slot = fz_u8(&in, 255);
 
-    double stress[6], stress_in[6], ddsdde[36], statev[64];
+    double stress[6], stress_in[6], ddsdde[36], statev[CART_NSTATV_CACHE + 8];
     for (int i = 0; i < 6; i++) stress[i] = stress_in[i] = 0.01 * (i + 1);
     for (int i = 0; i < 36; i++) ddsdde[i] = NAN;   /* every entry must be written */
-    for (int i = 0; i < 64; i++) statev[i] = sv_in;
+    for (int i = 0; i < CART_NSTATV_CACHE + 8; i++) statev[i] = sv_in;
     if (b_fl & 2) {      /* depth preset by the user: STATEV(2) = 1, STATEV(1) = xi */
         statev[0] = xi0;
         statev[1] = 1.0;
@@ -104,5 +110,24 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     int nsv = nstatv < 23 ? nstatv : 23;
     if (!fz_all_finite(statev, nsv))
         fz_finding("nonfinite", "STATEV not finite with PNEWDT untouched");
+    if (!cached) return 0;
+    /* the cached call: filled by the first, maybe damaged, must give the same bits */
+    double s1[6], d1[36], sse1 = sse;
+    memcpy(s1, stress, sizeof s1);
+    memcpy(d1, ddsdde, sizeof d1);
+    if (b_slot < CART_SVC_N) statev[CART_SV_CACHE + b_slot] = sv_in;
+    memcpy(stress, stress_in, sizeof stress);
+    pnewdt = pnewdt_in;
+    fz_armed = 1;
+    if (setjmp(fz_jmp)) fz_finding("cache-fatal", "the cached second call ended in XIT");
+    umat_(stress, statev, ddsdde, &sse, &spd, &scd, &rpl, ddsddt, drplde, &drpldt, stran,
+          dstran, tim, &dtime, &temp, &dtemp, &predef, &dpred, cmname, &ndi, &nshr, &ntens,
+          &nstatv, props, &nprops, coords, drot, &pnewdt, &celent, dfgrd0, dfgrd1, &noel, &npt,
+          &layer, &kspt, &kstep, &kinc, sizeof cmname);
+    fz_armed = 0;
+    if (pnewdt != pnewdt_in || memcmp(s1, stress, sizeof s1) || memcmp(d1, ddsdde, nt * nt * sizeof(double)) ||
+        memcmp(&sse1, &sse, sizeof sse))
+        fz_finding("cache-differs", "second call with the plan cache (slot %d overwritten by %g) "
+                   "differs from the first", b_slot < CART_SVC_N ? b_slot + 24 : 0, sv_in);
     return 0;
 }

@@ -52,9 +52,9 @@ def materials():
         yield os.path.splitext(os.path.basename(path))[0], p
 
 
-def umat(name, props, F, ntens=6, cm=0, flags=0, coords=(0, 0, 0.5)):
+def umat(name, props, F, ntens=6, cm=0, flags=0, coords=(0, 0, 0.5), tail=b""):
     hdr = bytes([0 if ntens == 6 else 1, 23, cm, 0, flags])
-    write("umat", name, hdr + d(*props) + d(*F) + d(*coords))
+    write("umat", name, hdr + d(*props) + d(*F) + d(*coords) + tail)
 
 
 for mname, props in materials():
@@ -75,6 +75,10 @@ p = list(THESIS); p[9] = 1e-310
 umat("class3-phi0R-1e-310", p, FS["compressed"])
 # class 5: smallest eigenvalue of C underflows
 umat("class5-underflow", THESIS, [1e-170, 0, 0, 0, 1e85, 0, 0, 0, 1e85])
+# the plan cache (flag 4: NSTATV 90, a second call), intact and with plan value 24 (density
+# norm) overwritten by the fuzzed STATEV fill value 0.25
+umat("cache-general", THESIS, FS["general"], flags=4)
+umat("cache-slot-damaged", THESIS, FS["general"], flags=4, tail=d(0.5, 0.25) + bytes([4 + 24]))
 
 # umatht: thermal PROPS, then STATEV(2), STATEV(8..23), DTEMDX
 TP = [2, 0.001, 4.638, 0.0848, 0, 1e-8]
