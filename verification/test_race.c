@@ -51,10 +51,10 @@ static void point(int k, point_out *o)
     tm_random_F(&seed, 0.3, 0.6, 1.5, o->io.F);
     o->io.coords[2] = tl_rand(&seed);
     o->io.ntens = 6;
-    o->io.nstatv = 23;
+    o->io.nstatv = (k & 1) ? CART_NSTATV_CACHE : 23;   /* odd points: the plan cache, hit twice */
     o->io.pnewdt = 1.0;
     o->io.cmname = (k % 3 == 0) ? "CART" : (k % 3 == 1 ? "CART_TL" : "CART_NL");
-    umat_call(&o->io, props, 21);
+    for (int c = 0; c < ((k & 1) ? 3 : 1); c++) umat_call(&o->io, props, 21);
     umatht_call(o);
     o->rc_pt = cart_point(&shared, o->io.F, k % 3, CART_WANT_ALL, &o->pt);
     o->rc_pr = cart_permeability(&shared, o->io.F, 1, &o->pr);
