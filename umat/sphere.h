@@ -24,6 +24,9 @@ int sphere_tension_moments(const cart_plan *plan, const double D[6], double A4[S
 /* The rules, same contract (sphere_meridian.c, sphere_design.c). */
 int sphere_meridian(const cart_plan *plan, const double D[6], double A4[SYM4_N]);
 int sphere_design(const cart_plan *plan, const double D[6], double A4[SYM4_N]);
+/* White-box reference of the meridian rule where h has an exact double root (simple shear in a
+ * plane containing K): graded composite Gauss in phi; -1 if D has no such root. */
+int sphere_meridian_graded(const cart_plan *plan, const double D[6], double A4[SYM4_N]);
 
 /* Structure integral of the permeability (sphere_structure.c): Z = int rho A / I4 (Voigt,
  * K-frame) and the 15 moments of dZ/dC = -int rho A(x)A / I4^2, for CK = C in the K-frame,

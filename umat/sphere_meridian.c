@@ -17,7 +17,8 @@
  * full-meridian moments), arcs entirely in compression contribute nothing, and the mixed
  * arc gets Clenshaw-Curtis rules after the substitution p = p_a + L (1 - cos(pi t))/2,
  * which turns the sqrt end behaviour into a smooth one.  Without roots the mixed range is
- * periodic and the trapezoid rule is spectrally accurate.
+ * periodic and the trapezoid rule is spectrally accurate.  An exact double root of h (simple
+ * shear in a plane containing K) gets two sinh-mapped halves instead (arc_sinh).
  */
 #include "density.h"
 #include "fastmath.h"
@@ -37,7 +38,7 @@
  * k = 0, 1, 2.  The recurrences cancel for small A x^2, where the power series in A x^2 is
  * used instead (it covers |a| < CF_Z0 entirely, b = 0 included). */
 #define CF_Z0 0.1
-#define CF_NS 16   /* series terms: CF_Z0^m / (m! (2m+1)) < 1e-18 for m >= CF_NS */
+#define CF_NS 16   /* series coefficients tabulated (cf_series_sum uses at most 10) */
 
 /* 1 / (m! (2m + 2k + 1)), rows k = 0, 1, 2 */
 #define CF_F0 1.0
@@ -98,14 +99,16 @@ static void cf_init(cf_rule *c, const cart_density *d)
     c->full[2] = (1.0 - 2.0 * d->E2 + d->E4) / (2.0 * M_PI);
 }
 
-/* sum_(m < 16) c[m] z^m by Estrin's scheme (depth 4 instead of Horner's 15) */
-static inline double estrin16(const double *c, double z, double z2, double z4, double z8)
+/* sum_(m < n) c[m] z^m by Estrin's scheme, the number of terms n from |z| (< CF_Z0): the first
+ * term left out, z^n / (n! (2n + 1)), is below 1e-18 for n = 10 at |z| < 0.1 and for n = 6 at
+ * |z| < 0.003 (the tangent meridians of a cone plane M.K = 0 put their ends there) */
+static inline double cf_series_sum(const double *c, double z)
 {
-    double a0 = c[0] + c[1] * z, a1 = c[2] + c[3] * z, a2 = c[4] + c[5] * z, a3 = c[6] + c[7] * z;
-    double a4 = c[8] + c[9] * z, a5 = c[10] + c[11] * z, a6 = c[12] + c[13] * z;
-    double a7 = c[14] + c[15] * z;
-    double b0 = a0 + a1 * z2, b1 = a2 + a3 * z2, b2 = a4 + a5 * z2, b3 = a6 + a7 * z2;
-    return (b0 + b1 * z4) + (b2 + b3 * z4) * z8;
+    double z2 = z * z, z4 = z2 * z2;
+    double a0 = c[0] + c[1] * z, a1 = c[2] + c[3] * z, a2 = c[4] + c[5] * z;
+    if (fabs(z) < 0.003) return (a0 + a1 * z2) + a2 * z4;
+    double a3 = c[6] + c[7] * z, a4 = c[8] + c[9] * z;
+    return ((a0 + a1 * z2) + (a2 + a3 * z2) * z4) + a4 * (z4 * z4);
 }
 
 /* F_k = dec_k(x), x >= 0, E = exp(-A x^2) */
@@ -113,10 +116,9 @@ static inline void cf_dec(const cf_rule *c, double x, double E, double F[3])
 {
     double x2 = x * x, z = c->A * x2;
     if (z < CF_Z0) {
-        double mz = -z, z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
-        F[0] = x * estrin16(cf_series[0], mz, z2, z4, z8);
-        F[1] = x * x2 * estrin16(cf_series[1], mz, z2, z4, z8);
-        F[2] = x * x2 * x2 * estrin16(cf_series[2], mz, z2, z4, z8);
+        F[0] = x * cf_series_sum(cf_series[0], -z);
+        F[1] = x * x2 * cf_series_sum(cf_series[1], -z);
+        F[2] = x * x2 * x2 * cf_series_sum(cf_series[2], -z);
         return;
     }
     F[0] = c->ef * fm_erf(c->sA * x);
@@ -129,10 +131,10 @@ static inline void cf_gro(const cf_rule *c, double x, double E, double F[3])
 {
     double x2 = x * x, z = c->A * x2;
     if (z < CF_Z0) {
-        double z2 = z * z, z4 = z2 * z2, z8 = z4 * z4, ex = c->eA * x;
-        F[0] = ex * estrin16(cf_series[0], z, z2, z4, z8);
-        F[1] = ex * x2 * estrin16(cf_series[1], z, z2, z4, z8);
-        F[2] = ex * x2 * x2 * estrin16(cf_series[2], z, z2, z4, z8);
+        double ex = c->eA * x;
+        F[0] = ex * cf_series_sum(cf_series[0], z);
+        F[1] = ex * x2 * cf_series_sum(cf_series[1], z);
+        F[2] = ex * x2 * x2 * cf_series_sum(cf_series[2], z);
         return;
     }
     F[0] = E * fm_dawson(c->sA * x) * c->isA;
@@ -445,6 +447,27 @@ static double maxdiff(const double *a, const double *b, int n)
     return e;
 }
 
+/* One level's weighted sum of the 16 padded moments, as 8 pairs held in registers (a struct
+ * of named lanes, not an array, so that the compiler keeps them there). */
+typedef struct {
+    v2d s0, s1, s2, s3, s4, s5, s6, s7;
+} level_sum;
+#define LEVEL_SUM_ZERO {{0, 0}, {0, 0}, {0, 0}, {0, 0}, {0, 0}, {0, 0}, {0, 0}, {0, 0}}
+_Static_assert(sizeof(level_sum) == NPAD * sizeof(double), "level_sum covers the padded moments");
+
+static inline void level_add(level_sum *sum, double wk, const v2d *c)
+{
+    v2d w2 = {wk, wk};
+    sum->s0 += w2 * c[0];
+    sum->s1 += w2 * c[1];
+    sum->s2 += w2 * c[2];
+    sum->s3 += w2 * c[3];
+    sum->s4 += w2 * c[4];
+    sum->s5 += w2 * c[5];
+    sum->s6 += w2 * c[6];
+    sum->s7 += w2 * c[7];
+}
+
 /* The nodes of the nested p-rules on the finest level (CC_NMAX = 128), g = 0..64 (the rest
  * by symmetry), evaluated in long double and rounded; tables, because the node positions
  * cost two sines each otherwise:
@@ -593,29 +616,128 @@ static void arc(inner_rule *r, const cart_plan *plan, const double D[6], double 
         }
         eval_batch(r, D, nn, ncp, nsp, ng, v);
         /* the level's sum in registers: 8 pairs */
-        v2d s0 = {0.0, 0.0}, s1 = s0, s2 = s0, s3 = s0, s4 = s0, s5 = s0, s6 = s0, s7 = s0;
+        level_sum sum = LEVEL_SUM_ZERO;
         for (int k = periodic ? 0 : 1; k < N; k++) {
             int g = k * step;
-            double wk = periodic ? L / N : w[k] * fac[g];
-            v2d w2 = {wk, wk};
-            const v2d *c = v[g].v;
-            s0 += w2 * c[0];
-            s1 += w2 * c[1];
-            s2 += w2 * c[2];
-            s3 += w2 * c[3];
-            s4 += w2 * c[4];
-            s5 += w2 * c[5];
-            s6 += w2 * c[6];
-            s7 += w2 * c[7];
+            level_add(&sum, periodic ? L / N : w[k] * fac[g], v[g].v);
         }
-        v2d sv[NPAD / 2] = {s0, s1, s2, s3, s4, s5, s6, s7};
-        memcpy(cur, sv, sizeof cur);
+        memcpy(cur, &sum, sizeof cur);
         if (!plan->phi_adapt || N >= CC_NMAX || (!first && maxdiff(cur, prev, SYM4_N) <= atol)) break;
         memcpy(prev, cur, sizeof cur);
         first = 0;
         N *= 2;
     }
     for (int k = 0; k < SYM4_N; k++) A4[k] += cur[k];
+}
+
+/* The periodic p-range when h has an exact double root at ps (to rounding): the tangent
+ * meridian there lies in the cone (simple shear in a plane containing K makes C - I of rank two
+ * with a null direction normal to K: the cone is a pair of planes through it), the integrand has
+ * a kink |p - ps| at ps and is analytic elsewhere on [ps, ps + pi], but the zeros of
+ * R^2 = A^2 + B^2 (where the tension ends, functions of (A + iB) / R^2, are singular) lie at a
+ * distance delta from ps in the complex plane, so close (0.15 for shear 0.3) that the
+ * Clenshaw-Curtis rule of arc() converges slowly.  The two halves [ps, ps + pi/2] and
+ * [ps + pi, ps + pi/2] get p = p0 +- delta sinh(mu tau), mu = asinh(pi / (2 delta)), with
+ * Clenshaw-Curtis in tau in [0, 1] (the sinh map of Elliott & Johnston 2007 for near
+ * singularities: in tau they sit at distance ~pi / (2 mu) instead of ~delta / pi).  Nested
+ * levels doubled until two agree to atol, as in arc(); delta only decides the map. */
+static void arc_sinh(inner_rule *r, const cart_plan *plan, const double D[6], double ps,
+                     double delta, double atol, double A4[SYM4_N])
+{
+    enum { HN = CC_NMAX / 2 };          /* finest level per half (the stack of arc()) */
+    merv v[2][HN + 1];
+    double fac[HN + 1], xg[HN + 1], ex[HN + 1];
+    unsigned char have[HN + 1];
+    memset(have, 0, sizeof have);
+    double prev[NPAD], cur[NPAD];
+    double mu = asinh(0.5 * M_PI / delta), emu = exp(mu);
+    int N = plan->n_phi / 2, first = 1;
+    if (N < 4) N = 4;
+    for (;;) {
+        int step = HN / N;
+        const double *w = cc_weights(N);
+        /* the nodes new at this level: the same tau in both halves, and e^(mu tau) of
+         * tau' = 1 - tau is e^mu / e^(mu tau): one exp per pair of nodes */
+        int ng[HN + 1], nn = 0;
+        for (int k = 0; k <= N; k++) {
+            int g = k * step;
+            if (have[g]) continue;
+            double e;
+            if (2 * g <= HN) {
+                /* tau = (1 - cos(pi g / HN)) / 2 from the table of cos(pi j / CC_NMAX) */
+                e = exp(0.5 * mu * (1.0 - rot_c[g * (CC_NMAX / HN)]));
+                ex[HN - g] = emu / e;
+            } else {
+                e = ex[g];
+            }
+            double ie = 1.0 / e;
+            xg[g] = 0.5 * delta * (e - ie);
+            fac[g] = 0.5 * delta * mu * (e + ie);
+            have[g] = 1;
+            ng[nn++] = g;
+        }
+        for (int hf = 0; hf < 2; hf++) {
+            double ncp[HN + 1], nsp[HN + 1];
+            int mg[HN + 1], mm = 0;
+            for (int i = 0; i < nn; i++) {
+                int g = ng[i];
+                if (hf && g == HN) {
+                    v[1][HN] = v[0][HN];   /* ps + pi/2, shared by the halves */
+                    continue;
+                }
+                fm_sincos(hf ? ps + M_PI - xg[g] : ps + xg[g], &nsp[mm], &ncp[mm]);
+                if (g == 0) {
+                    /* the tangent meridian itself (h = 0, which rounding may make slightly
+                     * positive, with an empty tension interval instead of a full one): its
+                     * limit, the whole meridian if c0 > 0, else nothing */
+                    double c = ncp[mm], sn = nsp[mm], m[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
+                    if (D[2] + D[0] * c * c + 2.0 * D[3] * c * sn + D[1] * sn * sn > 0.0) {
+                        m[0] = r->cf.full[0];
+                        m[2] = r->cf.full[1];
+                        m[4] = r->cf.full[2];
+                    }
+                    spread(m, c, sn, v[hf][0].c);
+                    continue;
+                }
+                mg[mm++] = g;
+                if (mm == CC_NMAX) {   /* eval_batch takes at most CC_NMAX */
+                    eval_batch(r, D, mm, ncp, nsp, mg, v[hf]);
+                    mm = 0;
+                }
+            }
+            if (mm) eval_batch(r, D, mm, ncp, nsp, mg, v[hf]);
+        }
+        level_sum sum = LEVEL_SUM_ZERO;
+        for (int hf = 0; hf < 2; hf++)
+            for (int k = 0; k <= N; k++) {
+                int g = k * step;
+                level_add(&sum, w[k] * fac[g], v[hf][g].v);
+            }
+        memcpy(cur, &sum, sizeof cur);
+        if (!plan->phi_adapt || N >= HN || (!first && maxdiff(cur, prev, SYM4_N) <= atol)) break;
+        memcpy(prev, cur, sizeof cur);
+        first = 0;
+        N *= 2;
+    }
+    for (int k = 0; k < SYM4_N; k++) A4[k] += cur[k];
+}
+
+/* Distance from ps of the nearest zero of R^2(p) = A^2 + B^2 (A = (D_KK - D_ee)/2, B = D_Ke),
+ * from its quadratic Taylor model at ps; 0 if the model has no usable root. */
+static double r2_zero_distance(const double D[6], double ps)
+{
+    double c = cos(ps), sn = sin(ps), c2 = c * c - sn * sn, s2 = 2.0 * c * sn;
+    double e0 = 0.5 * (D[0] + D[1]), ec = 0.5 * (D[0] - D[1]), es = D[3];
+    double Dee = e0 + ec * c2 + es * s2, Dee1 = 2.0 * (es * c2 - ec * s2), Dee2 = -4.0 * (ec * c2 + es * s2);
+    double A = 0.5 * (D[2] - Dee), A1 = -0.5 * Dee1, A2 = -0.5 * Dee2;
+    double B = D[4] * c + D[5] * sn, B1 = D[5] * c - D[4] * sn, B2 = -B;
+    double r0 = A * A + B * B, r1 = 2.0 * (A * A1 + B * B1), r2 = A1 * A1 + A * A2 + B1 * B1 + B * B2;
+    /* r0 + r1 x + r2 x^2 = 0 */
+    if (!(r2 > 0.0) || !(r0 > 0.0)) return 0.0;
+    double disc = r1 * r1 - 4.0 * r0 * r2;
+    if (disc < 0.0) return sqrt(r0 / r2);   /* complex pair: |x|^2 = r0 / r2 */
+    double q = -0.5 * (r1 + (r1 < 0.0 ? -1.0 : 1.0) * sqrt(disc));
+    return fmin(fabs(q / r2), fabs(r0 / q));
 }
 
 /* Meridians that are all uniform (h = 0 identically): D_Ke = 0 and D_KK D_ee = 0.  With
@@ -688,7 +810,12 @@ int sphere_meridian(const cart_plan *plan, const double D[6], double A4[SYM4_N])
     sphere_full_moments(&plan->dens, full);
     for (int k = 0; k < SYM4_N; k++) scale = fmax(scale, fabs(full[k]));
     double atol = 0.5 * plan->tol * scale;
-    if (h0 - rh >= 0.0) {
+    double ps = 0.5 * (eh + M_PI), dR;
+    if (plan->phi_adapt && fabs(h0 - rh) <= 1e-12 * (h0 + rh) &&
+        (dR = r2_zero_distance(D, ps)) > 1e-3 && dR < 0.5 * M_PI) {
+        /* an exact double root of h at ps, and a zero of R^2 near it (arc_sinh) */
+        arc_sinh(&r, plan, D, ps, dR, atol, A4);
+    } else if (h0 - rh >= 0.0) {
         /* every meridian crosses: periodic in p.  If h nearly touches 0 (a near-double
          * root at p_min = (eh + pi)/2), cluster there; otherwise the trapezoid rule. */
         if (h0 - rh < 0.1 * (h0 + rh)) arc(&r, plan, D, 0.5 * (eh + M_PI), M_PI, 0, atol, A4);
@@ -703,5 +830,44 @@ int sphere_meridian(const cart_plan *plan, const double D[6], double A4[SYM4_N])
         if (c0 > 0.0) add_full_arc(A4, &plan->dens, pa + L, pa + M_PI);
     }
     for (int k = 0; k < SYM4_N; k++) A4[k] *= 2.0;
+    return r.points;
+}
+
+/* White-box reference for the exact double root (bench_sphere --calibrate): on each half
+ * [ps, ps + pi/2], [ps + pi, ps + pi/2] composite Gauss-Legendre (64 points) on the pieces
+ * [2^-(j+1), 2^-j] pi/2, j = 0..29, and [0, 2^-30 pi/2], graded towards the kink at ps; closed
+ * form in Theta.  Independent of arc_sinh's map and nodes.  Returns -1 (A4 untouched) unless h
+ * has an exact double root (the arc_sinh case). */
+int sphere_meridian_graded(const cart_plan *plan, const double D[6], double A4[SYM4_N])
+{
+    double P = D[4] * D[4] - D[2] * D[0], Q = D[5] * D[5] - D[2] * D[1];
+    double h0 = 0.5 * (P + Q), hc = 0.5 * (P - Q), hs = D[4] * D[5] - D[2] * D[3];
+    double rh = hypot(hc, hs), eh = atan2(hs, hc), ps = 0.5 * (eh + M_PI);
+    if (!(h0 + rh > 0.0) || !(fabs(h0 - rh) <= 1e-12 * (h0 + rh))) return -1;
+    inner_rule r;
+    memset(&r, 0, sizeof r);
+    r.d = &plan->dens;
+    r.closed = 1;
+    cf_init(&r.cf, &plan->dens);
+    const double *x = gauss_nodes(64), *w = gauss_weights(64);
+    double acc[SYM4_N] = {0};
+    for (int hf = 0; hf < 2; hf++)
+        for (int j = 0; j <= 30; j++) {
+            double b = 0.5 * M_PI * ldexp(1.0, -j), a = j == 30 ? 0.0 : 0.5 * b;
+            double cp[64], sp[64];
+            int g[64];
+            merv v[64];
+            for (int k = 0; k < 64; k++) {
+                double t = a + (b - a) * 0.5 * (1.0 + x[k]);
+                double pp = hf ? ps + M_PI - t : ps + t;
+                cp[k] = cos(pp);
+                sp[k] = sin(pp);
+                g[k] = k;
+            }
+            eval_batch(&r, D, 64, cp, sp, g, v);
+            for (int k = 0; k < 64; k++)
+                for (int i = 0; i < SYM4_N; i++) acc[i] += 0.5 * (b - a) * w[k] * v[k].c[i];
+        }
+    for (int k = 0; k < SYM4_N; k++) A4[k] = 2.0 * acc[k];
     return r.points;
 }

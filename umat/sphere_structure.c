@@ -73,6 +73,8 @@ int sphere_structure(const cart_plan *plan, const double CK[6], int nt, double Z
 static const int zphi_list[] = {6,  8,   10,  12,  16,  20,  24,  30,  32,  40,  48,  60,  64,
                                 80, 96,  120, 128, 160, 192, 240, 320, 384, 480, 640, 960, 1920};
 #define ZPHI_NLIST ((int)(sizeof zphi_list / sizeof zphi_list[0]))
+/* pairs of doubles (GNU vector extension: SSE2 on x86-64, plain code elsewhere) */
+typedef double zv2 __attribute__((vector_size(16)));
 
 /* the smallest N of the list with ln(8 / (delta^2 tau)) / y + 4 <= N, the better of two
  * choices of delta (1/2 and 1/10 of the margin 1 - e1 - e2) */
@@ -81,13 +83,15 @@ static int zphi_nodes(double e1, double e2, double L0)
     double e = e1 + e2;
     if (e < 1e-3) return 6; /* y > 6.2: N = 6 is within tau for tau > 1e-13 */
     if (!(e < 1.0)) return TRIG_N; /* the strip bound says nothing (or NaN): the finest rule */
-    double best = HUGE_VAL;
+    double best = HUGE_VAL, lm = log(1.0 - e);
     for (int k = 0; k < 2; k++) {
+        /* log delta = log(1 - e) + log(1/2 or 1/10) */
         double delta = (1.0 - e) * (k ? 0.1 : 0.5), T = 1.0 - delta;
+        double ldelta = lm + (k ? -2.302585092994045684 : -0.693147180559945309);
         /* u = cosh y from 2 e2 u^2 + e1 u - (T + e2) = 0, the positive root in a stable form */
         double u = 2.0 * (T + e2) / (e1 + sqrt(e1 * e1 + 8.0 * e2 * (T + e2)));
         double y = log(u + sqrt(u * u - 1.0));
-        best = fmin(best, (L0 - 2.0 * log(delta)) / y + 4.0);
+        best = fmin(best, (L0 - 2.0 * ldelta) / y + 4.0);
     }
     for (int k = 0; k < ZPHI_NLIST; k++)
         if (zphi_list[k] >= best) return zphi_list[k];
@@ -110,7 +114,7 @@ int sphere_structure_adaptive(const cart_plan *plan, const double CK[6], int nt,
     double mA = 0.5 * (CK[0] + CK[1]), hp2 = 0.5 * (CK[0] - CK[1]), hq2 = CK[3];
     double h1 = sqrt(CK[4] * CK[4] + CK[5] * CK[5]), h2 = sqrt(hp2 * hp2 + hq2 * hq2);
     double L0 = log(8.0 / tau);
-    double z[6] = {0}, acc[SYM4_N] = {0};
+    zv2 z[6] = {{0, 0}}, acc[SYM4_N] = {{0, 0}};
     int points = 0;
     for (int i = 0; i < nt; i++) {
         double x = mid + half * gx[i], s2 = 1.0 - x * x, s = sqrt(s2);
@@ -124,14 +128,20 @@ int sphere_structure_adaptive(const cart_plan *plan, const double CK[6], int nt,
          * so I4 = A +- B and one division serves both: the even (+) and odd (-) parts of f
          * are 2A/(A^2 - B^2) and -2B/(A^2 - B^2), those of g = f^2 are fe^2/2 + fo^2/2 and
          * fe fo (N is even) */
-        double F0 = 0, Fc1 = 0, Fs1 = 0, Fc2 = 0, Fs2 = 0;
         int h = N / 2;
+        /* two phi pairs per step in SSE2 pairs of doubles (GNU vector extension); an odd
+         * count of pairs leaves one pair with cos = sin = 0 in the upper lane, which must
+         * contribute nothing: its weight mask wm is 0 there */
+        zv2 vm = {m, m}, vp1 = {p1, p1}, vq1 = {q1, q1}, vp2 = {p2, p2}, vq2 = {q2, q2};
+        zv2 F0 = {0, 0}, Fc1 = F0, Fs1 = F0, Fc2 = F0, Fs2 = F0;
         if (!dZ) {
-            for (int j = 0; j < h; j++) {
-                double cp = tc[j * st], sp = ts[j * st];
-                double c2 = cp * cp - sp * sp, sn2 = 2.0 * cp * sp;
-                double A = m + p2 * c2 + q2 * sn2, B = p1 * cp + q1 * sp;
-                double D = 2.0 / (A * A - B * B), fe = A * D, fo = -B * D;
+            for (int j = 0; j < h; j += 2) {
+                int j1 = j + 1 < h ? j + 1 : j;
+                zv2 cp = {tc[j * st], tc[j1 * st]}, sp = {ts[j * st], ts[j1 * st]};
+                zv2 wm = {1.0, j + 1 < h ? 1.0 : 0.0};
+                zv2 c2 = cp * cp - sp * sp, sn2 = 2.0 * cp * sp;
+                zv2 A = vm + vp2 * c2 + vq2 * sn2, B = vp1 * cp + vq1 * sp;
+                zv2 D = 2.0 * wm / (A * A - B * B), fe = A * D, fo = -B * D;
                 F0 += fe;
                 Fc1 += fo * cp;
                 Fs1 += fo * sp;
@@ -139,15 +149,20 @@ int sphere_structure_adaptive(const cart_plan *plan, const double CK[6], int nt,
                 Fs2 += fe * sn2;
             }
         } else {
-            double G0 = 0, Gc1 = 0, Gs1 = 0, Gc2 = 0, Gs2 = 0, Gc3 = 0, Gs3 = 0, Gc4 = 0, Gs4 = 0;
-            for (int j = 0; j < h; j++) {
-                double cp = tc[j * st], sp = ts[j * st];
-                double c2 = cp * cp - sp * sp, sn2 = 2.0 * cp * sp;
-                double A = m + p2 * c2 + q2 * sn2, B = p1 * cp + q1 * sp;
-                double D = 2.0 / (A * A - B * B), fe = A * D, fo = -B * D;
-                double ge = 0.5 * (fe * fe + fo * fo), go = fe * fo;
-                double c3 = cp * c2 - sp * sn2, sn3 = sp * c2 + cp * sn2;
-                double c4 = c2 * c2 - sn2 * sn2, sn4 = 2.0 * c2 * sn2;
+            zv2 G0 = F0, Gc1 = F0, Gs1 = F0, Gc2 = F0, Gs2 = F0, Gc3 = F0, Gs3 = F0, Gc4 = F0,
+                Gs4 = F0;
+            for (int j = 0; j < h; j += 2) {
+                int j1 = j + 1 < h ? j + 1 : j;
+                zv2 cp = {tc[j * st], tc[j1 * st]}, sp = {ts[j * st], ts[j1 * st]};
+                zv2 wm = {1.0, j + 1 < h ? 1.0 : 0.0};
+                zv2 c2 = cp * cp - sp * sp, sn2 = 2.0 * cp * sp;
+                zv2 A = vm + vp2 * c2 + vq2 * sn2, B = vp1 * cp + vq1 * sp;
+                zv2 D = 2.0 / (A * A - B * B), fe = A * D, fo = -B * D;
+                zv2 ge = 0.5 * wm * (fe * fe + fo * fo), go = wm * fe * fo;
+                fe *= wm;
+                fo *= wm;
+                zv2 c3 = cp * c2 - sp * sn2, sn3 = sp * c2 + cp * sn2;
+                zv2 c4 = c2 * c2 - sn2 * sn2, sn4 = 2.0 * c2 * sn2;
                 F0 += fe;
                 Fc1 += fo * cp;
                 Fs1 += fo * sp;
@@ -163,7 +178,8 @@ int sphere_structure_adaptive(const cart_plan *plan, const double CK[6], int nt,
                 Gc4 += ge * c4;
                 Gs4 += ge * sn4;
             }
-            /* weighted harmonic sums, per order n of (M1, M2): the weight W s^n x^(4-n) */
+            /* weighted harmonic sums, per order n of (M1, M2): the weight W s^n x^(4-n); both
+             * lanes kept until the end */
             double w0 = W * x * x, w2 = W * s2;
             double w4 = w2 * s2, w3 = w2 * s * x, ww2 = w2 * x * x, w1 = w0 * s * x;
             w0 *= x * x;
@@ -191,11 +207,12 @@ int sphere_structure_adaptive(const cart_plan *plan, const double CK[6], int nt,
         z[4] += wx * Fc1;
         z[5] += wx * Fs1;
     }
-    memcpy(Z, z, sizeof z);
+    for (int k = 0; k < 6; k++) Z[k] = z[k][0] + z[k][1];
     if (dZ) {
+        double a_[SYM4_N];
+        for (int k = 0; k < SYM4_N; k++) a_[k] = acc[k][0] + acc[k][1];
         /* sum g cp^(n-k) sp^k from the harmonics: cp^2 = (1 + c2)/2, cp sp = s2/2, ...,
          * cp^4 = (3 + 4 c2 + c4)/8, cp^3 sp = (2 s2 + s4)/8, cp^2 sp^2 = (1 - c4)/8 */
-        const double *a_ = acc;
         double q[SYM4_N] = {a_[0],
                             a_[1], a_[2],
                             0.5 * (a_[3] + a_[4]), 0.5 * a_[5], 0.5 * (a_[3] - a_[4]),

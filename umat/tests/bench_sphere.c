@@ -12,8 +12,11 @@
  * --calibrate: the tolerance check of the meridian rule on its own.  For b in
  * {-50, ..., 50} and sphere_tol in {1e-4, 1e-6, 1e-8, 1e-10}, the worst error of the 15
  * tension moments (relative to the largest full-sphere moment) over 80 random deformations
- * (entries I + U(-0.5, 0.5), det F rescaled to [0.5, 2]) against the rule at fixed order
- * 64 x 128, and the mean nanoseconds per call of the moments alone.  Exits 1 if an error
+ * (entries I + U(-0.5, 0.5), det F rescaled to [0.5, 2]) and 24 simple shears in planes
+ * containing K (gamma in [0.05, 0.6]: C - I of rank two with its null direction normal to K,
+ * the exact double root of arc_sinh in sphere_meridian.c) against the rule at fixed order
+ * 64 x 128 (the shears: against sphere_meridian_graded), and the mean nanoseconds per call of
+ * the moments alone.  Exits 1 if an error
  * exceeds its tolerance.
  */
 #include "gauss.h"
@@ -78,13 +81,32 @@ static double time_call(const cart_plan *pl, const double F[9], double budget)
 }
 
 #define CAL_NF 80
+#define CAL_NS 24
+/* simple shear F = I + gamma s (x) m with s, m orthonormal in a plane containing K (unit) */
+static void shear_containing(const double K[3], unsigned long long *seed, double F[9])
+{
+    double u[3] = {tl_rand(seed) - 0.5, tl_rand(seed) - 0.5, tl_rand(seed) - 0.5}, uk = 0, un = 0;
+    for (int i = 0; i < 3; i++) uk += u[i] * K[i];
+    for (int i = 0; i < 3; i++) u[i] -= uk * K[i];
+    for (int i = 0; i < 3; i++) un += u[i] * u[i];
+    un = sqrt(un);
+    double al = M_PI * tl_rand(seed), g = 0.05 + 0.55 * tl_rand(seed), m[3], sd[3];
+    for (int i = 0; i < 3; i++) {
+        m[i] = cos(al) * K[i] + sin(al) * u[i] / un;
+        sd[i] = -sin(al) * K[i] + cos(al) * u[i] / un;
+    }
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) F[3 * i + j] = (i == j) + g * sd[i] * m[j];
+}
+
 static int calibrate(void)
 {
     static const double cb[] = {-50, -20, -8, -4, -2, -1, 0, 1, 2, 4, 8, 20, 50};
     static const double ct[] = {1e-4, 1e-6, 1e-8, 1e-10};
     const int nb = (int)(sizeof cb / sizeof cb[0]), nt = (int)(sizeof ct / sizeof ct[0]);
-    double K[3] = {0.3, -0.2, 1};
-    static double Ds[CAL_NF][6];
+    double K[3] = {0.3, -0.2, 1}, Ku[3], kn = sqrt(0.3 * 0.3 + 0.2 * 0.2 + 1.0);
+    for (int i = 0; i < 3; i++) Ku[i] = K[i] / kn;
+    static double Ds[CAL_NF + CAL_NS][6];
     int bad = 0;
     printf("| b | tol | worst error / tol | mean ns per call | mean points | max points |\n"
            "|---|---|---|---|---|---|\n");
@@ -96,15 +118,18 @@ static int calibrate(void)
         ref.n_theta = 64;
         ref.n_phi = 128;
         ref.phi_adapt = 0;
-        double full[SYM4_N], sc = 0.0, R[CAL_NF][SYM4_N];
+        double full[SYM4_N], sc = 0.0, R[CAL_NF + CAL_NS][SYM4_N];
         sphere_full_moments(&ref.dens, full);
         for (int k = 0; k < SYM4_N; k++) sc = fmax(sc, fabs(full[k]));
         unsigned long long seed = 2026;
-        for (int f = 0; f < CAL_NF; f++) {
+        for (int f = 0; f < CAL_NF + CAL_NS; f++) {
             double F[9];
-            tm_random_F(&seed, 0.5, 0.5, 2.0, F);
+            if (f < CAL_NF) tm_random_F(&seed, 0.5, 0.5, 2.0, F);
+            else shear_containing(Ku, &seed, F);
             tm_D_of(&ref, F, Ds[f]);
-            sphere_meridian(&ref, Ds[f], R[f]);
+            /* the shears: the graded reference (the 64 x 128 rule's phi rule is not converged
+             * to 1e-10 there for |b| >= 20) */
+            if (f < CAL_NF || sphere_meridian_graded(&ref, Ds[f], R[f]) < 0) sphere_meridian(&ref, Ds[f], R[f]);
         }
         for (int it = 0; it < nt; it++) {
             cart_params q = p;
@@ -112,7 +137,7 @@ static int calibrate(void)
             cart_plan pl;
             tm_plan(&pl, &q, 0.5);
             double worst = 0.0, pts = 0.0, pmax = 0.0;
-            for (int f = 0; f < CAL_NF; f++) {
+            for (int f = 0; f < CAL_NF + CAL_NS; f++) {
                 double A[SYM4_N];
                 int n = sphere_meridian(&pl, Ds[f], A);
                 pts += n;
@@ -122,7 +147,7 @@ static int calibrate(void)
             long reps = 0;
             double t0 = now(), t;
             do {
-                for (int f = 0; f < CAL_NF; f++) {
+                for (int f = 0; f < CAL_NF + CAL_NS; f++) {
                     double A[SYM4_N];
                     sphere_meridian(&pl, Ds[f], A);
                 }
@@ -131,7 +156,8 @@ static int calibrate(void)
             } while (t - t0 < 0.02);
             if (worst > ct[it]) bad++;
             printf("| %g | %.0e | %.2e%s | %.0f | %.0f | %.0f |\n", cb[ib], ct[it], worst / ct[it],
-                   worst > ct[it] ? " FAIL" : "", (t - t0) / (reps * CAL_NF) * 1e9, pts / CAL_NF, pmax);
+                   worst > ct[it] ? " FAIL" : "", (t - t0) / (reps * (CAL_NF + CAL_NS)) * 1e9,
+                   pts / (CAL_NF + CAL_NS), pmax);
             fflush(stdout);
         }
     }

@@ -215,6 +215,45 @@ static void moment_push(void)
     CHECK(worst < 1e-13, "sym4_push differs from the 6x6 push by %g", worst);
 }
 
+/* simple shear in a plane containing K (C - I of rank two, its null direction normal to K: the
+ * exact double root of h, sphere_meridian.c arc_sinh): the tolerance against the graded
+ * reference, and that reference against the fixed-order rule where that one is converged */
+static void shear_double_root(void)
+{
+    double bs[4] = {-8, 0, 2, 8}, tols[2] = {1e-6, 1e-9}, gs[3] = {0.1, 0.3, 0.6};
+    double K[3] = {0, 0, 1};
+    for (int ib = 0; ib < 4; ib++)
+        for (int ig = 0; ig < 3; ig++) {
+            cart_params p;
+            tm_params(&p, bs[ib], K);
+            cart_plan pl;
+            tm_plan(&pl, &p, 0.5);
+            /* shear in the plane (e1 cos a + e2 sin a, e3): the null direction is normal to K */
+            double a = 0.4 + ig, ca = cos(a), sa = sin(a), g = gs[ig];
+            double F[9] = {1, 0, g * ca, 0, 1, g * sa, 0, 0, 1}, D[6], G[SYM4_N], R[SYM4_N];
+            tm_D_of(&pl, F, D);
+            int ng = sphere_meridian_graded(&pl, D, G);
+            CHECK(ng > 0, "b %g, shear %g: no double root found", bs[ib], g);
+            if (ng <= 0) continue;
+            double sc = scale_of(&pl.dens), e = 0;
+            cart_plan ref = pl;
+            ref.n_theta = 64;
+            ref.n_phi = 128;
+            ref.phi_adapt = 0;
+            sphere_meridian(&ref, D, R);
+            for (int i = 0; i < SYM4_N; i++) e = fmax(e, fabs(G[i] - R[i]) / sc);
+            CHECK(e < 1e-11, "b %g, shear %g: graded reference vs 64 x 128 rule %.2e", bs[ib], g, e);
+            for (int it = 0; it < 2; it++) {
+                cart_plan q = pl;
+                q.tol = tols[it];
+                double A[SYM4_N], w = 0;
+                sphere_meridian(&q, D, A);
+                for (int i = 0; i < SYM4_N; i++) w = fmax(w, fabs(A[i] - G[i]) / sc);
+                CHECK(w <= 0.1 * tols[it], "b %g, shear %g, tol %g: error %.2e", bs[ib], g, tols[it], w);
+            }
+        }
+}
+
 int main(void)
 {
     voigt_table();
@@ -222,6 +261,7 @@ int main(void)
     caps();
     design_vs_meridian();
     tolerance_honoured();
+    shear_double_root();
     closed_forms();
     return tl_report("test_sphere");
 }
