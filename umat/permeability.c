@@ -44,7 +44,7 @@ int cart_permeability(const cart_plan *pl, const double F[9], int want_tangent, 
 
     int fibre = pl->perm_model == CART_PERM_FIBRE && pl->phi1R > 0.0;
     double K[6], T[36] = {0}, D[36] = {0};
-    int points = 0, have_D = 0;
+    int points = 0;
     if (!fibre) {
         /* K = J k0 C^-1 */
         double f = J * k0, df = k0 + J * dk0;
@@ -52,6 +52,11 @@ int cart_permeability(const cart_plan *pl, const double F[9], int want_tangent, 
         if (want_tangent) {
             tan_add_dyad(T, 0.5 * J * df, Ci, Ci);
             tan_add_odot(T, -f, Ci);
+            /* D = J^-1 F F F F : T in closed form: F C^-1 F^T = I, so the push of
+             * C^-1 (x) C^-1 is I (x) I and that of C^-1 (.) C^-1 is I (.) I */
+            static const double I6[6] = {1, 1, 1, 0, 0, 0};
+            tan_add_dyad(D, 0.5 * df, I6, I6);
+            add_odot_eye(D, -f / J);
         }
     } else {
         double p1 = pl->phi1R, g = k0 / J, dg = dk0 / J - k0 / (J * J);
@@ -71,10 +76,11 @@ int cart_permeability(const cart_plan *pl, const double F[9], int want_tangent, 
         sym_push(pl->R_K, ZK, Z);
         for (int i = 0; i < 6; i++) K[i] = ga * Z[i] + gc * Ci[i];
         if (want_tangent) {
-            double TK[36], Q[36], TZ[36];
-            sym4_to_voigt(dZK, TK);
-            voigt_push_matrix(pl->R_K, Q);
-            tan_push(Q, TK, TZ);
+            /* dZ/dC is a fully symmetric fourth-order tensor (its 15 moments in the K-frame):
+             * pushed as moments (sym4_push, ~1/3 of the products of the 6x6 Q T Q^T) */
+            double A4[SYM4_N], TZ[36];
+            sym4_push(pl->R_K, dZK, A4);
+            sym4_to_voigt(A4, TZ);
             for (int i = 0; i < 36; i++) T[i] = ga * TZ[i];
             tan_add_dyad(T, 0.5 * J * dga, Z, Ci);
             tan_add_dyad(T, 0.5 * J * dgc, Ci, Ci);
@@ -82,15 +88,14 @@ int cart_permeability(const cart_plan *pl, const double F[9], int want_tangent, 
             /* D in one push: F R_K pushes the moments, and F C^-1 F^T = I, F Z F^T = z */
             double FR[9], z[6], JD[36];
             mat3_mul(F, pl->R_K, FR);
-            voigt_push_matrix(FR, Q);
-            tan_push(Q, TK, TZ);
+            sym4_push(FR, dZK, A4);
+            sym4_to_voigt(A4, TZ);
             sym_push(F, Z, z);
             for (int i = 0; i < 36; i++) JD[i] = ga * TZ[i];
             for (int I = 0; I < 6; I++)
                 for (int L = 0; L < 3; L++) JD[6 * I + L] += 0.5 * J * (dga * z[I] + (I < 3) * dgc);
             add_odot_eye(JD, -gc);
             for (int i = 0; i < 36; i++) D[i] = JD[i] / J;
-            have_D = 1;
         }
     }
     /* k = J^-1 F K F^T; D = J^-1 F F F F : dK/dC.  Every output is checked in its final form,
@@ -103,12 +108,6 @@ int cart_permeability(const cart_plan *pl, const double F[9], int want_tangent, 
         bad |= !isfinite(k[i]) || !isfinite(K[i]);
     }
     if (want_tangent && !bad) {
-        if (!have_D) {
-            double Q[36];
-            voigt_push_matrix(F, Q);
-            tan_push(Q, T, D);
-            for (int i = 0; i < 36; i++) D[i] /= J;
-        }
         for (int i = 0; i < 36; i++) bad |= !isfinite(T[i]) || !isfinite(D[i]);
     }
     if (bad) return res->status = CART_E_RANGE;

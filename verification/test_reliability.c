@@ -212,8 +212,10 @@ static void class4_permeability(void)
             }
         }
     }
-    /* the fuzzer's case: default Holmes-Mow parameters, J = 17.44: k and K are finite, D (the
-     * push-forward F F F F : dK/dC / J) overflows */
+    /* the fuzzer's case: default Holmes-Mow parameters, J = 17.44: k and K are finite, and D
+     * overflowed in the push-forward F F F F : dK/dC / J of a finite tensor (it returned
+     * CART_E_RANGE, untouched outputs, since issue 12).  D is now closed form (F C^-1 F^T = I:
+     * D = dk0-term I (x) I - k0 I (.) I), finite, and isotropic as it must be */
     cart_params_default(&p);
     p.perm_model = CART_PERM_HM;
     cart_plan pl;
@@ -223,10 +225,16 @@ static void class4_permeability(void)
         memset(&r, 0x5a, sizeof r);
         memcpy(&r0, &r, sizeof r);
         int rc = cart_permeability(&pl, F17, 1, &r);
-        r0.status = r.status;
-        CHECK(rc == CART_E_RANGE && !memcmp(&r, &r0, sizeof r),
-              "J = 17.44, D overflows: status %d (expected CART_E_RANGE), outputs %s", rc,
-              memcmp(&r, &r0, sizeof r) ? "written" : "untouched");
+        int iso = 1;
+        for (int I = 0; I < 6; I++)
+            for (int L = 0; L < 6; L++) {
+                double want = (I < 3 && L < 3) ? (I == L ? r.D[0] : r.D[1]) : (I == L ? r.D[21] : 0.0);
+                iso &= r.D[6 * I + L] == want;
+            }
+        CHECK(rc == CART_OK && finite_n(r.D, 36) && finite_n(r.dK_dC, 36) && iso &&
+                  r.D[21] < 0.0 && fabs((r.D[0] - r.D[1]) - 2.0 * r.D[21]) <= 1e-12 * fabs(r.D[0]),
+              "J = 17.44: status %d (expected CART_OK), D11 %g D12 %g D44 %g, isotropic %d", rc,
+              r.D[0], r.D[1], r.D[21], iso);
         rc = cart_permeability(&pl, F17, 0, &r);
         CHECK(rc == CART_OK && finite_n(r.k, 6) && finite_n(r.K, 6),
               "J = 17.44 without the tangent: status %d, k11 %g", rc, r.k[0]);
