@@ -20,24 +20,58 @@
 #ifdef FE_HAVE_KLU
 #include <sunlinsol/sunlinsol_klu.h>
 #include <sunmatrix/sunmatrix_sparse.h>
+#if defined(SUNDIALS_INT64_T)
+#define fe_klu_flops klu_l_flops
+#else
+#define fe_klu_flops klu_flops
+#endif
 #endif
 
 /* IDA's user data */
 typedef struct dae_ctx {
     fe_model *m;
-    fe_csc csc;            /* pattern for linear = klu */
+    fe_csc csc;            /* pattern for the sparse solvers */
 } dae_ctx;
 
+/* The solver of the rate problem: LAPACK's band LU (ls == NULL), or a sparse LU of the run's
+ * kind with its own matrix and analysis (the rate matrix has zero pressure-pressure entries,
+ * IDA's has cj-dependent ones: they do not share a pivot order). */
+typedef struct rate_ls {
+    const fe_csc *csc;
+    SUNMatrix A;
+    SUNLinearSolver ls;
+    N_Vector x, b;
+} rate_ls;
+
+/* the fixed CSC pattern into a SUNDIALS sparse matrix, values zeroed, as an fe_matrix */
+static fe_matrix csc_matrix(const fe_csc *c, SUNMatrix J)
+{
+#ifdef FE_HAVE_KLU
+    /* SUNMatZero would clear the pattern too: write it, zero the values */
+    for (int j = 0; j <= c->n; j++) SM_INDEXPTRS_S(J)[j] = c->colptr[j];
+    for (int k = 0; k < c->nnz; k++) SM_INDEXVALS_S(J)[k] = c->rowind[k];
+    memset(SM_DATA_S(J), 0, (size_t)c->nnz * sizeof(sunrealtype));
+    return (fe_matrix){1, SM_DATA_S(J), 0, 0, c->emap};
+#else
+    (void)c; (void)J;
+    return (fe_matrix){1, NULL, 0, 0, NULL};
+#endif
+}
+
 /* one solve of the rate problem with the tangents taken at (t, y) */
-static int rate_solve(fe_model *m, double t, const double *y, double *yp, double *ab, double *rhs,
-                      double *r0, double *z, char *err, size_t errlen)
+static int rate_solve(fe_model *m, rate_ls *rl, double t, const double *y, double *yp, double *ab,
+                      double *rhs, double *r0, double *z, char *err, size_t errlen)
 {
     const fe_mesh *me = &m->mesh;
     int n = me->ndof, ml = me->ml, mu = me->mu, ld = 2 * ml + mu + 1;
-    memset(ab, 0, (size_t)n * (size_t)ld * sizeof *ab);
+    fe_matrix A;
+    if (rl) A = csc_matrix(rl->csc, rl->A);
+    else {
+        memset(ab, 0, (size_t)n * (size_t)ld * sizeof *ab);
+        A = (fe_matrix){0, ab, ld, ml + mu, NULL};
+    }
     memset(rhs, 0, (size_t)n * sizeof *rhs);
     memset(z, 0, (size_t)n * sizeof *z);
-    fe_matrix A = {0, ab, ld, ml + mu, NULL};
     if (fe_eval(m, t, y, NULL, 1.0, FE_JAC | FE_IC, NULL, &A, rhs, NULL) ||
         fe_eval(m, t, y, z, 0.0, FE_RES, r0, NULL, NULL, NULL)) {
         snprintf(err, errlen, "initial rates at t = %g s: inadmissible state at element %d, point %d",
@@ -47,6 +81,18 @@ static int rate_solve(fe_model *m, double t, const double *y, double *yp, double
     /* mass rows: F_mass with zero free velocities is the platen's and the flux contribution */
     for (int i = 0; i < n; i++)
         if (me->is_p[i]) rhs[i] = -r0[i];
+    if (rl) {
+        memcpy(N_VGetArrayPointer(rl->b), rhs, (size_t)n * sizeof *rhs);
+        int f = SUNLinSolSetup(rl->ls, rl->A);
+        if (f == 0) f = SUNLinSolSolve(rl->ls, rl->A, rl->x, rl->b, 0.0);
+        if (f) {
+            snprintf(err, errlen, "initial rates at t = %g s: the undrained rate system is singular "
+                     "(sparse LU flag %d): check the supports and the drained surfaces", t, f);
+            return -1;
+        }
+        memcpy(yp, N_VGetArrayPointer(rl->x), (size_t)n * sizeof *yp);
+        return 0;
+    }
     int info = fe_band_solve(n, ml, mu, ab, rhs, &m->st);
     if (info) {
         snprintf(err, errlen, "initial rates at t = %g s: the undrained rate system is singular "
@@ -57,19 +103,21 @@ static int rate_solve(fe_model *m, double t, const double *y, double *yp, double
     return 0;
 }
 
-int fe_rates(fe_model *m, double t, const double *y, double *yp, char *err, size_t errlen)
+static int rates(fe_model *m, rate_ls *rl, double t, const double *y, double *yp, char *err,
+                 size_t errlen)
 {
     const fe_mesh *me = &m->mesh;
     int n = me->ndof, ld = 2 * me->ml + me->mu + 1, rc = -1;
-    double *ab = calloc((size_t)n * (size_t)ld, sizeof *ab);
+    double t0 = fe_now();
+    double *ab = rl ? NULL : calloc((size_t)n * (size_t)ld, sizeof *ab);
     double *rhs = calloc((size_t)n, sizeof *rhs), *r0 = calloc((size_t)n, sizeof *r0);
     double *z = calloc((size_t)n, sizeof *z), *ys = calloc((size_t)n, sizeof *ys);
     double *prev = calloc((size_t)n, sizeof *prev);
-    if (!ab || !rhs || !r0 || !z || !ys || !prev) {
+    if ((!rl && !ab) || !rhs || !r0 || !z || !ys || !prev) {
         snprintf(err, errlen, "initial rates: out of memory (%d unknowns)", n);
         goto done;
     }
-    if (rate_solve(m, t, y, yp, ab, rhs, r0, z, err, errlen)) goto done;
+    if (rate_solve(m, rl, t, y, yp, ab, rhs, r0, z, err, errlen)) goto done;
     /* The tension-only fibres make the stress at a state with fibres exactly at I4 = 1 (the
      * reference state) positively homogeneous but not linear in the rate: the tangent there
      * depends on the direction.  Take it along the motion, at (t + e, y + e y'), until y'
@@ -83,7 +131,7 @@ int fe_rates(fe_model *m, double t, const double *y, double *yp, char *err, size
         double e = 1e-7 * m->sc->height / vmax;
         for (int i = 0; i < n; i++) ys[i] = y[i] + (me->is_p[i] ? 0.0 : e * yp[i]);
         memcpy(prev, yp, (size_t)n * sizeof *yp);
-        if (rate_solve(m, t + e, ys, yp, ab, rhs, r0, z, err, errlen)) goto done;
+        if (rate_solve(m, rl, t + e, ys, yp, ab, rhs, r0, z, err, errlen)) goto done;
         for (int i = 0; i < n; i++) {
             dmax = fmax(dmax, fabs(yp[i] - prev[i]));
             ymax = fmax(ymax, fabs(yp[i]));
@@ -98,7 +146,14 @@ done:
     free(z);
     free(ys);
     free(prev);
+    m->st.t_rates += fe_now() - t0;
+    m->st.n_rates++;
     return rc;
+}
+
+int fe_rates(fe_model *m, double t, const double *y, double *yp, char *err, size_t errlen)
+{
+    return rates(m, NULL, t, y, yp, err, errlen);
 }
 
 /* ------------------------------------------------------------------ IDA callbacks */
@@ -120,11 +175,7 @@ static int jacfn(sunrealtype t, sunrealtype cj, N_Vector yy, N_Vector yp, N_Vect
         A = (fe_matrix){0, SM_DATA_B(J), (int)SM_LDIM_B(J), (int)SM_SUBAND_B(J), NULL};
     } else {
 #ifdef FE_HAVE_KLU
-        /* the pattern is fixed: write it (SUNMatZero would clear it too), zero the values */
-        for (int j = 0; j <= c->csc.n; j++) SM_INDEXPTRS_S(J)[j] = c->csc.colptr[j];
-        for (int k = 0; k < c->csc.nnz; k++) SM_INDEXVALS_S(J)[k] = c->csc.rowind[k];
-        memset(SM_DATA_S(J), 0, (size_t)c->csc.nnz * sizeof(sunrealtype));
-        A = (fe_matrix){1, SM_DATA_S(J), 0, 0, c->csc.emap};
+        A = csc_matrix(&c->csc, J);
 #else
         return -1;
 #endif
@@ -208,6 +259,50 @@ static int outputs_at(fe_model *m, fe_output *o, fe_run *r, void *mem, double tp
     return 0;
 }
 
+int fe_linsol_resolve(int linsol, int n)
+{
+    if (linsol != FE_LS_AUTO) return linsol;
+#ifdef FE_HAVE_KLU
+    return n >= FE_AUTO_SPARSE_N ? FE_LS_KLU : FE_LS_BAND;
+#else
+    (void)n;
+    return FE_LS_BAND;
+#endif
+}
+
+#ifdef FE_HAVE_KLU
+/* IDA's (or the rate problem's) sparse LU: UMFPACK, or SUNDIALS' KLU behind the timing shim.
+ * KLU orders by AMD on A + A' (the pattern is structurally symmetric; SUNDIALS' default COLAMD
+ * gives 2x the fill and 2.7x the flops on these matrices, measured).  *inner (may be NULL)
+ * receives the KLU solver itself. */
+static SUNLinearSolver sparse_ls(int kind, N_Vector y, SUNMatrix A, fe_stats *st, SUNContext ctx,
+                                 SUNLinearSolver *inner)
+{
+    if (kind == FE_LS_UMFPACK) return fe_umfpack_new(N_VGetLength(y), st, ctx);
+    SUNLinearSolver K = SUNLinSol_KLU(y, A, ctx);
+    if (!K) return NULL;
+    if (SUNLinSol_KLUSetOrdering(K, 0) != SUNLS_SUCCESS) {
+        SUNLinSolFree(K);
+        return NULL;
+    }
+    if (inner) *inner = K;
+    return fe_timed_ls_new(K, st, ctx);
+}
+
+/* the fill and flops of KLU's last factorisation into st */
+static void klu_stats(SUNLinearSolver K, fe_stats *st)
+{
+    sun_klu_numeric *num = SUNLinSol_KLUGetNumeric(K);
+    sun_klu_symbolic *sym = SUNLinSol_KLUGetSymbolic(K);
+    sun_klu_common *com = SUNLinSol_KLUGetCommon(K);
+    if (!num || !sym || !com) return;
+    st->lu_nnz = (double)num->lnz + (double)num->unz - (double)num->n;
+    if (fe_klu_flops(sym, num, com)) st->lu_flops = com->flops;
+}
+#else
+static void klu_stats(SUNLinearSolver K, fe_stats *st) { (void)K; (void)st; }
+#endif
+
 int fe_dae_run(fe_model *m, fe_output *o, fe_run *r)
 {
     const fe_scene *sc = m->sc;
@@ -226,6 +321,8 @@ int fe_dae_run(fe_model *m, fe_output *o, fe_run *r)
     dae_ctx dc;
     memset(&dc, 0, sizeof dc);
     dc.m = m;
+    rate_ls rl = {0}, *prl = NULL;   /* the rate problem's solver (NULL: band LU) */
+    SUNLinearSolver klu = NULL;      /* IDA's KLU inside the timing shim, for its statistics */
     r->stop[0] = 0;
     if (SUNContext_Create(SUN_COMM_NULL, &ctx)) {
         snprintf(r->stop, sizeof r->stop, "SUNContext_Create failed");
@@ -236,18 +333,30 @@ int fe_dae_run(fe_model *m, fe_output *o, fe_run *r)
     id = N_VNew_Serial(n, ctx);
     atol = N_VNew_Serial(n, ctx);
     ytmp = N_VNew_Serial(n, ctx);
-    if (sc->linsol == FE_LS_KLU || sc->linsol == FE_LS_UMFPACK) {
+    int kind = fe_linsol_resolve(sc->linsol, (int)n);
+    r->linsol = kind;
+    if (kind == FE_LS_KLU || kind == FE_LS_UMFPACK) {
 #ifdef FE_HAVE_KLU
         if (fe_csc_build(&dc.csc, m, err, sizeof err)) {
             snprintf(r->stop, sizeof r->stop, "%s", err);
             goto done;
         }
         A = SUNSparseMatrix(n, n, dc.csc.nnz, CSC_MAT, ctx);
-        if (sc->linsol == FE_LS_KLU) LS = A ? fe_timed_ls_new(SUNLinSol_KLU(y, A, ctx), &m->st, ctx) : NULL;
-        else LS = A ? fe_umfpack_new(n, &m->st, ctx) : NULL;
+        LS = A ? sparse_ls(kind, y, A, &m->st, ctx, &klu) : NULL;
+        rl.csc = &dc.csc;
+        rl.A = SUNSparseMatrix(n, n, dc.csc.nnz, CSC_MAT, ctx);
+        rl.x = N_VNew_Serial(n, ctx);
+        rl.b = N_VNew_Serial(n, ctx);
+        rl.ls = rl.A && rl.x ? sparse_ls(kind, rl.x, rl.A, &m->st, ctx, NULL) : NULL;
+        if (!rl.A || !rl.x || !rl.b || !rl.ls) {
+            snprintf(r->stop, sizeof r->stop, "out of memory (%ld unknowns, %d nonzeros)", (long)n,
+                     dc.csc.nnz);
+            goto done;
+        }
+        prl = &rl;
 #else
         snprintf(r->stop, sizeof r->stop, "linear = %s: this build has no SuiteSparse (install "
-                 "libsuitesparse-dev and rebuild)", sc->linsol == FE_LS_KLU ? "klu" : "umfpack");
+                 "libsuitesparse-dev and rebuild)", kind == FE_LS_KLU ? "klu" : "umfpack");
         goto done;
 #endif
     } else {
@@ -266,7 +375,7 @@ int fe_dae_run(fe_model *m, fe_output *o, fe_run *r)
     }
     m->seg = 0;
     double t = 0.0;
-    if (fe_rates(m, t, yd, ypd, err, sizeof err)) {
+    if (rates(m, prl, t, yd, ypd, err, sizeof err)) {
         snprintf(r->stop, sizeof r->stop, "%s", err);
         goto done;
     }
@@ -288,6 +397,7 @@ int fe_dae_run(fe_model *m, fe_output *o, fe_run *r)
     CHECK_IDA(IDASetMaxErrTestFails(mem, 20));
     CHECK_IDA(IDASetMaxConvFails(mem, 20));
     CHECK_IDA(IDASetMaxNonlinIters(mem, sc->ida_maxcor));
+    CHECK_IDA(IDASetDeltaCjLSetup(mem, sc->ida_dcj));
     /* a step this small means the solution itself is in trouble: stop with a diagnosis */
     CHECK_IDA(IDASetMinStep(mem, 1e-12 * sc->load_t[sc->nload - 1]));
     if (sc->h_init > 0) CHECK_IDA(IDASetInitStep(mem, sc->h_init));
@@ -301,7 +411,7 @@ int fe_dae_run(fe_model *m, fe_output *o, fe_run *r)
         m->seg = seg;
         if (seg > 0) {
             /* the platen velocity jumps: new consistent rates, fresh BDF history */
-            if (fe_rates(m, t, yd, ypd, err, sizeof err)) {
+            if (rates(m, prl, t, yd, ypd, err, sizeof err)) {
                 snprintf(r->stop, sizeof r->stop, "%s", err);
                 goto done;
             }
@@ -367,8 +477,13 @@ done:
     r->wall = fe_now() - wall0;
     fe_out_progress(o, r->t_reached, sc->load_t[sc->nload - 1], (int)r->steps, 0.0, 1);
     IDAFree(&mem);
+    if (klu) klu_stats(klu, &m->st);
     if (LS) SUNLinSolFree(LS);
     if (A) SUNMatDestroy(A);
+    if (rl.ls) SUNLinSolFree(rl.ls);
+    if (rl.A) SUNMatDestroy(rl.A);
+    if (rl.x) N_VDestroy(rl.x);
+    if (rl.b) N_VDestroy(rl.b);
     N_VDestroy(y); N_VDestroy(yp); N_VDestroy(id); N_VDestroy(atol); N_VDestroy(ytmp);
     fe_csc_free(&dc.csc);
     if (ctx) SUNContext_Free(&ctx);

@@ -14,6 +14,7 @@ typedef struct fe_run {
     char stop[1200];                /* why the run stopped (also on success) */
     long steps, newton_iters, ida_res, jac_evals, err_fails, conv_fails, lsetups, reinits;
     long newton_cuts;               /* drained: step halvings */
+    int linsol;                     /* the linear solver used (enum fe_linsol, never auto) */
     double wall;                    /* s */
     double t_output;                /* s spent in probes, reaction and VTK */
     const volatile sig_atomic_t *interrupt;   /* set by a signal handler: stop cleanly */
@@ -26,6 +27,10 @@ int fe_drained_run(fe_model *m, fe_output *o, fe_run *r);
  *   dF_mom/du u' + dF_mom/dp p' = -dF_mom/du_platen v_platen,   dF_mass/du' u' = -F_mass(u' = 0)
  * for yp.  0, or -1 with a message. */
 int fe_rates(fe_model *m, double t, const double *y, double *yp, char *err, size_t errlen);
+
+/* The linear solver for `linear = auto` (FE_LS_KLU from FE_AUTO_SPARSE_N unknowns when built
+ * with SuiteSparse, else the band LU); any other choice unchanged. */
+int fe_linsol_resolve(int linsol, int n);
 
 /* Summary text: what was simulated and what it cost. */
 void fe_summary(FILE *f, const fe_model *m, const fe_output *o, const fe_run *r);

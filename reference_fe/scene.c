@@ -18,7 +18,7 @@
 static const char *const w_elem[] = {"q9", "q8", NULL};
 static const char *const w_contact[] = {"bonded", "frictionless", NULL};
 static const char *const w_lateral[] = {"free", "confined", NULL};
-static const char *const w_linear[] = {"band", "klu", "umfpack", NULL};
+static const char *const w_linear[] = {"band", "klu", "umfpack", "auto", NULL};
 #define F(f) .offset = offsetof(fe_scene, f)
 #define WITHIN(l, h, w) .check = INI_WITHIN, .lo = (l), .hi = (h), .what = (w)
 #define POSITIVE(l, h, w) .check = INI_POSITIVE, .lo = (l), .hi = (h), .what = (w)
@@ -38,7 +38,7 @@ static const ini_row rows[] = {
     {"solver", "rtol", INI_DOUBLE, F(rtol), .def = 1e-5, POSITIVE(1e-14, 0.5, NULL)},
     {"solver", "atol_u", INI_DOUBLE, F(atol_u), .def = 1e-7, POSITIVE(0, HUGE_VAL, NULL)},
     {"solver", "atol_p", INI_DOUBLE, F(atol_p), .def = 1e-7, POSITIVE(0, HUGE_VAL, NULL)},
-    {"solver", "linear", INI_WORD, F(linsol), .def = FE_LS_BAND, .words = w_linear},
+    {"solver", "linear", INI_WORD, F(linsol), .def = FE_LS_AUTO, .words = w_linear},
     {"solver", "max_steps", INI_INT, F(max_steps), .def = 20000, WITHIN(1, 2e9, NULL)},
     {"solver", "h_init", INI_DOUBLE, F(h_init), .def = 0.0, WITHIN(0, HUGE_VAL, "s, 0 = IDA's choice")},
     {"solver", "h_max", INI_DOUBLE, F(h_max), .def = 0.0, WITHIN(0, HUGE_VAL, "s, 0 = no limit")},
@@ -47,6 +47,8 @@ static const ini_row rows[] = {
     {"solver", "newton_tol", INI_DOUBLE, F(newton_tol), .def = 1e-10, POSITIVE(0, HUGE_VAL, NULL)},
     {"solver", "newton_max", INI_INT, F(newton_max), .def = 30, WITHIN(1, 1e6, NULL)},
     {"solver", "ida_maxcor", INI_INT, F(ida_maxcor), .def = 4, WITHIN(1, 100, NULL)},
+    {"solver", "ida_dcj", INI_DOUBLE, F(ida_dcj), .def = 0.25,
+     WITHIN(0, 0.95, "relative change of cj that makes IDA refactorise")},
     {"outputs", "dir", INI_STRING, F(out_dir), .sdef = "out/reference_fe", .size = sizeof ((fe_scene *)0)->out_dir},
     {"outputs", "vtk_times", INI_LIST, F(vtk_times), .size = FE_VTK_MAX, .count_at = offsetof(fe_scene, nvtk)},
     {"outputs", "probe_xi", INI_DOUBLE, F(probe_xi), .def = 0.5, WITHIN(0, 1, "depth")},

@@ -9,8 +9,9 @@
  *   [loading]   strain, t_ramp, t_end  (ramp and hold)  or  platen = t:u t:u ...  (s:mm)
  *   [effects]   fluid = on | off, and overrides of the material's effect switches
  *               (fibres, penalty, perm_model, depth_comp, depth_b, depth_k)
- *   [solver]    rtol, atol_u (mm), atol_p (MPa), linear = band | klu, max_steps, h_init,
- *               h_max (s), threads, drained_steps, newton_tol, newton_max
+ *   [solver]    rtol, atol_u (mm), atol_p (MPa), linear = auto | band | klu | umfpack, max_steps,
+ *               h_init, h_max (s), ida_maxcor, ida_dcj, threads, drained_steps, newton_tol,
+ *               newton_max
  *   [outputs]   dir, vtk_times (s), probe_xi, probe_R (mm), progress, csv_every
  * Every error names file:line: key. */
 #ifndef FE_SCENE_H
@@ -24,7 +25,9 @@
 enum fe_elem { FE_Q9 = 0, FE_Q8 = 1 };
 enum fe_contact { FE_BONDED = 0, FE_FRICTIONLESS = 1 };
 enum fe_lateral { FE_LAT_FREE = 0, FE_LAT_CONFINED = 1 };
-enum fe_linsol { FE_LS_BAND = 0, FE_LS_KLU = 1, FE_LS_UMFPACK = 2 };
+enum fe_linsol { FE_LS_BAND = 0, FE_LS_KLU = 1, FE_LS_UMFPACK = 2, FE_LS_AUTO = 3 };
+/* linear = auto: KLU from this many unknowns on (the measured crossover with the band LU) */
+#define FE_AUTO_SPARSE_N 400
 
 typedef struct fe_scene {
     char path[512];
@@ -48,6 +51,7 @@ typedef struct fe_scene {
     double rtol, atol_u, atol_p;   /* -, mm, MPa */
     int linsol, max_steps, threads, drained_steps, newton_max;
     int ida_maxcor;                /* IDA Newton iterations per step (IDASetMaxNonlinIters) */
+    double ida_dcj;                /* IDASetDeltaCjLSetup: refactorise when cj changes by more */
     double h_init, h_max;          /* s (0 = IDA's choice / no limit) */
     double newton_tol;             /* - relative residual of the drained Newton */
     /* outputs */

@@ -1,6 +1,6 @@
 /* sparse.h: the compressed-sparse-column pattern of the Jacobian (every pair of unknowns that
- * share an element) and, per element, where each entry of its matrix goes.  For SUNDIALS' KLU
- * solver (linear = klu); the assembly writes through fe_matrix.emap. */
+ * share an element) and, per element, where each entry of its matrix goes.  For the sparse LUs
+ * (linear = klu, umfpack, auto); the assembly writes through fe_matrix.emap. */
 #ifndef FE_SPARSE_H
 #define FE_SPARSE_H
 #include "model.h"

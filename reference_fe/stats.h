@@ -15,6 +15,10 @@ typedef struct fe_stats {
     long n_perm, n_perm_tangent;
     long n_res, n_jac;    /* residual and Jacobian evaluations */
     long n_lsetup, n_lsolve;
+    double t_rates;       /* s in the consistent-rate problems (assembly and solves) */
+    long n_rates;
+    double lu_nnz;        /* sparse LU: entries of L + U (diagonal once) of the last factorisation */
+    double lu_flops;      /* its floating-point operations */
 } fe_stats;
 
 static inline double fe_now(void)

@@ -32,8 +32,8 @@ void fe_summary(FILE *f, const fe_model *m, const fe_output *o, const fe_run *r)
     if (sc->fluid)
         fprintf(f, "solver:     IDA (BDF), rtol %g, atol_u %g mm, atol_p %g MPa; linear: "
                    "%s; %d thread(s)\n", sc->rtol, sc->atol_u, sc->atol_p,
-                sc->linsol == FE_LS_KLU ? "SUNDIALS KLU (sparse LU, COLAMD order)"
-                : sc->linsol == FE_LS_UMFPACK ? "UMFPACK (multifrontal sparse LU, symbolic analysis reused)"
+                r->linsol == FE_LS_KLU ? "SUNDIALS KLU (sparse LU, AMD order)"
+                : r->linsol == FE_LS_UMFPACK ? "UMFPACK (multifrontal sparse LU, symbolic analysis reused)"
                 : "LAPACK band LU (dgbtrf/dgbtrs)",
                 m->nthreads);
     else
@@ -55,10 +55,18 @@ void fe_summary(FILE *f, const fe_model *m, const fe_output *o, const fe_run *r)
             st->n_jac, m->n_bad);
     fprintf(f, "time:       %.3f s wall total, %.3f s per step; assembly %.3f s wall; "
                "linear solver %.3f s (%ld factorisations %.3g ms each, %ld solves %.3g ms each); "
-               "outputs %.3f s\n",
+               "outputs %.3f s; consistent rates %.3f s (%ld problems)\n",
             r->wall, per(r->wall, r->steps), st->t_assembly, st->t_lsetup + st->t_lsolve,
             st->n_lsetup, 1e3 * per(st->t_lsetup, st->n_lsetup), st->n_lsolve,
-            1e3 * per(st->t_lsolve, st->n_lsolve), r->t_output);
+            1e3 * per(st->t_lsolve, st->n_lsolve), r->t_output, st->t_rates, st->n_rates);
+    if (sc->fluid) {
+        fprintf(f, "linear:     %ld Jacobian factorisations by IDA (%.3f per step)", r->lsetups,
+                per((double)r->lsetups, r->steps));
+        if (st->lu_nnz > 0)
+            fprintf(f, "; sparse LU fill nnz(L+U) %.4g (%.1f per unknown), %.4g Mflop per "
+                       "factorisation", st->lu_nnz, st->lu_nnz / me->ndof, 1e-6 * st->lu_flops);
+        fprintf(f, "\n");
+    }
     fprintf(f, "material:   solid (umat_) %.3f s in %ld calls (%.2f us/call), %ld reused by the "
                "Jacobian; permeability %.3f s in %ld calls (%.2f us/call, %ld with tangent)%s\n",
             st->t_solid, st->n_solid, 1e6 * per(st->t_solid, st->n_solid), st->n_solid_cached,

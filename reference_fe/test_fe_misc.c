@@ -3,6 +3,7 @@
  *  - the platen history (segments, kinks) and the mesh (grading, numbering, bandwidth, BCs);
  *  - the threaded element loop gives bit-identical residuals and Jacobians;
  *  - the LAPACK band LU wrapper (SUNLinearSolver and direct) solves a banded system;
+ *  - KLU, UMFPACK and linear = auto give the band LU's answer; auto picks by size; ida_dcj acts;
  *  - the hard cases stay finite: a 0.1 s ramp, k0R = 1e-6, |b| = 50 complete; 50 % compression
  *    of the bonded sample stops with a diagnosis after most of the ramp, its CSV finite. */
 #include "test_fe.h"
@@ -45,6 +46,10 @@ static void scene_errors(void)
     expect_error("[material]\nb = 0\n[loading]\nstrain = 0.1\nplaten = 0:0 5:-0.1\n", NULL, 0, "not both");
     expect_error("[material]\nb = 0\n[colour]\nx = 1\n", NULL, 0, "bad.ini:4: x: unknown section [colour]");
     expect_error("[material]\ndepth_axis = 3\n", NULL, 0, "must be 2 in an axisymmetric scene");
+    expect_error("[material]\nb = 0\n[solver]\nida_dcj = 0.99\n", NULL, 0,
+                 "bad.ini:4: ida_dcj: 0.99 is outside [0, 0.95]");
+    expect_error("[material]\nb = 0\n[solver]\nida_dcj = -0.1\n", NULL, 0, "bad.ini:4: ida_dcj:");
+    expect_error("[material]\nb = 0\n[solver]\nlinear = mumps\n", NULL, 0, "bad.ini:4: linear: expected one of {band, klu, umfpack, auto}");
     /* a good scene with overrides */
     fe_scene sc;
     char err[600];
@@ -222,8 +227,9 @@ static void hard(const char *name, const char **sets, int nsets, int must_comple
     fe_model_free(&m);
 }
 
-/* linear = klu (when built with SuiteSparse) follows the band LU to rounding */
-static double last_force(const char **sets, int nsets, char *stop, size_t len, int *done)
+/* linear = klu / umfpack / auto (when built with SuiteSparse) follow the band LU to rounding;
+ * *used (may be NULL) receives the solver the run used */
+static double last_force(const char **sets, int nsets, char *stop, size_t len, int *done, int *used)
 {
     fe_scene sc;
     fe_model m;
@@ -245,6 +251,7 @@ static double last_force(const char **sets, int nsets, char *stop, size_t len, i
     }
     snprintf(stop, len, "%s", r.stop);
     *done = r.done;
+    if (used) *used = r.linsol;
     char path[256];
     snprintf(path, sizeof path, "%s/series.csv", dir);
     unlink(path);
@@ -258,12 +265,12 @@ static double last_force(const char **sets, int nsets, char *stop, size_t len, i
 static void klu(void)
 {
     char stop[1200];
-    int done_b, done_k, done_u;
+    int done_b, done_k, done_u, used = -1;
     const char *band[] = {"solver.linear=band"}, *sp[] = {"solver.linear=klu"};
     const char *um[] = {"solver.linear=umfpack"};
-    double Fb = last_force(band, 1, stop, sizeof stop, &done_b);
-    CHECK(done_b, "band: %s", stop);
-    double Fk = last_force(sp, 1, stop, sizeof stop, &done_k);
+    double Fb = last_force(band, 1, stop, sizeof stop, &done_b, &used);
+    CHECK(done_b && used == FE_LS_BAND, "band: %s", stop);
+    double Fk = last_force(sp, 1, stop, sizeof stop, &done_k, NULL);
 #ifdef FE_HAVE_KLU
     CHECK(done_k, "klu: %s", stop);
     printf("  KLU vs band LU: force at 60 s %.12g vs %.12g N\n", Fk, Fb);
@@ -271,7 +278,7 @@ static void klu(void)
 #else
     CHECK(!done_k && strstr(stop, "no SuiteSparse"), "klu without SuiteSparse: %s", stop);
 #endif
-    double Fu = last_force(um, 1, stop, sizeof stop, &done_u);
+    double Fu = last_force(um, 1, stop, sizeof stop, &done_u, NULL);
 #ifdef FE_HAVE_KLU
     CHECK(done_u, "umfpack: %s", stop);
     printf("  UMFPACK vs band LU: force at 60 s %.12g vs %.12g N\n", Fu, Fb);
@@ -280,8 +287,37 @@ static void klu(void)
     CHECK(!done_u && strstr(stop, "no SuiteSparse"), "umfpack without SuiteSparse: %s", stop);
     (void)Fk;
     (void)Fu;
-    (void)Fb;
 #endif
+    /* linear = auto: the band LU below FE_AUTO_SPARSE_N unknowns (this 3 x 2 mesh: 54), KLU
+     * from there on (8 x 6: 435), with the band LU's answer */
+    CHECK(fe_linsol_resolve(FE_LS_AUTO, FE_AUTO_SPARSE_N - 1) == FE_LS_BAND &&
+          fe_linsol_resolve(FE_LS_UMFPACK, 10) == FE_LS_UMFPACK &&
+          fe_linsol_resolve(FE_LS_BAND, 100000) == FE_LS_BAND, "fe_linsol_resolve");
+    const char *au[] = {"solver.linear=auto"};
+    double Fa = last_force(au, 1, stop, sizeof stop, &done_u, &used);
+    CHECK(done_u && used == FE_LS_BAND && Fa == Fb, "auto on 3 x 2: solver %d, %.12g vs %.12g N: %s",
+          used, Fa, Fb, stop);
+    const char *b86[] = {"mesh.nr=8", "mesh.nz=6", "solver.linear=band"};
+    const char *a86[] = {"mesh.nr=8", "mesh.nz=6", "solver.linear=auto"};
+    double Fb86 = last_force(b86, 3, stop, sizeof stop, &done_b, NULL);
+    CHECK(done_b, "band 8 x 6: %s", stop);
+    double Fa86 = last_force(a86, 3, stop, sizeof stop, &done_u, &used);
+    CHECK(done_u, "auto 8 x 6: %s", stop);
+#ifdef FE_HAVE_KLU
+    CHECK(used == FE_LS_KLU && fe_linsol_resolve(FE_LS_AUTO, FE_AUTO_SPARSE_N) == FE_LS_KLU,
+          "auto on 8 x 6 used solver %d, not KLU", used);
+    printf("  auto (KLU) vs band LU, 8 x 6: force at 60 s %.12g vs %.12g N\n", Fa86, Fb86);
+    CHECK_REL(Fa86, Fb86, 1e-8, 1e-12, "auto (KLU) vs band LU on 8 x 6");
+#else
+    CHECK(used == FE_LS_BAND && Fa86 == Fb86, "auto without SuiteSparse: solver %d", used);
+#endif
+    /* ida_dcj: fewer refactorisations, the same answer to the time tolerance (rtol 1e-3) */
+    const char *dcj[] = {"solver.linear=band", "solver.ida_dcj=0.6"};
+    double Fd = last_force(dcj, 2, stop, sizeof stop, &done_u, NULL);
+    CHECK(done_u, "ida_dcj = 0.6: %s", stop);
+    printf("  ida_dcj 0.6 vs 0.25: force at 60 s %.12g vs %.12g N\n", Fd, Fb);
+    CHECK_REL(Fd, Fb, 2e-3, 1e-12, "ida_dcj = 0.6 vs the default");
+    CHECK(Fd != Fb, "ida_dcj had no effect (%.17g N both)", Fd);
 }
 
 int main(void)

@@ -61,6 +61,8 @@ static int setup(SUNLinearSolver S, SUNMatrix A)
     if (u->st) {
         u->st->t_lsetup += fe_now() - t0;
         u->st->n_lsetup++;
+        u->st->lu_nnz = u->info[UMFPACK_LNZ] + u->info[UMFPACK_UNZ] - u->n;
+        u->st->lu_flops = u->info[UMFPACK_FLOPS];
     }
     /* a singular matrix is recoverable for IDA (a smaller step), as a zero pivot of the band LU */
     if (status == UMFPACK_WARNING_singular_matrix) u->last_flag = SUNLS_LUFACT_FAIL;

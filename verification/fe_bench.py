@@ -3,9 +3,11 @@
 time of reference_fe on the thesis scene (examples/thesis_unconfined.ini).
 
 Sweeps the mesh (nr x nz Q9/Q4 elements, grade_r = 3) and the IDA tolerance (rtol, with
-atol_u = atol_p = 1e-2 rtol in mm and MPa); the error of every run is measured against the
-finest run (the largest mesh at the tightest tolerance): peak force, force at 1200 s, and the
-largest force difference over the history relative to the peak.  Writes OUT/fe_bench.csv,
+atol_u = atol_p = 1e-2 rtol in mm and MPa) with the default linear solver (linear = auto); the
+error of every run is measured against the finest run (the largest mesh at the tightest
+tolerance): peak force, force at 1200 s, and the largest force difference over the history
+relative to the peak.  The time per step is also measured on larger meshes (to 48 x 32) at
+rtol 1e-4, with a least-squares fit and the local exponent of the two largest.  Writes OUT/fe_bench.csv,
 OUT/fe_bench.md (tables, including time per step vs elements) and OUT/fe_bench.png, and puts the
 table between <!-- fe-bench:begin/end --> in the README given (and the CSV next to it)."""
 import argparse
@@ -26,7 +28,7 @@ SCENE = "examples/thesis_unconfined.ini"
 TARGET = 0.005
 
 
-def run(a, nr, nz, rtol, linear="band", threads=0):
+def run(a, nr, nz, rtol, linear="auto", threads=0):
     out = os.path.join(a.out, "fe_%dx%d_%g_%s_t%d" % (nr, nz, rtol, linear, threads))
     cmd = [os.path.join(a.bin, "reference_fe"), SCENE, "--quiet", "--out", out,
            "--set", "mesh.nr=%d" % nr, "--set", "mesh.nz=%d" % nz, "--set", "solver.rtol=%g" % rtol,
@@ -81,10 +83,12 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     if a.quick:
         meshes, tols, finest = [(3, 2), (6, 4)], [1e-3, 1e-4], (12, 8, 1e-5)
+        big = [(8, 6)]
     else:
         meshes = [(3, 2), (4, 3), (6, 4), (8, 6), (12, 8), (16, 12)]
         tols = [1e-2, 1e-3, 1e-4, 1e-5]
         finest = (24, 18, 1e-6)
+        big = [(24, 18), (32, 24), (48, 32)]   # time per step only
     print("fe_bench: finest run %d x %d, rtol %g" % finest, flush=True)
     ref = run(a, *finest)
     runs = []
@@ -94,16 +98,20 @@ def main():
             r = run(a, nr, nz, rt)
             r["err"] = errors(r, ref)
             runs.append(r)
-    with open(os.path.join(a.out, "fe_bench.csv"), "w") as f:
-        f.write("nr,nz,elements,unknowns,rtol,steps,wall_s,cpu_s,ms_per_step,peak_force_N,final_force_N,"
-                "err_peak,err_final,err_history\n")
-        for r in runs + [dict(ref, err=(0.0, 0.0, 0.0))]:
-            f.write("%d,%d,%d,%d,%g,%d,%.4f,%.4f,%.4f,%.8g,%.8g,%.3e,%.3e,%.3e\n" % (
-                r["nr"], r["nz"], r["nel"], r["unknowns"], r["rtol"], r["steps"], r["wall"], r["cpu"],
-                1e3 * r["wall"] / r["steps"], r["peak"], r["final"], *r["err"]))
+    def write_csv(rows, mode):
+        with open(os.path.join(a.out, "fe_bench.csv"), mode) as f:
+            if mode == "w":
+                f.write("nr,nz,elements,unknowns,rtol,steps,wall_s,cpu_s,ms_per_step,peak_force_N,"
+                        "final_force_N,err_peak,err_final,err_history\n")
+            for r in rows:
+                f.write("%d,%d,%d,%d,%g,%d,%.4f,%.4f,%.4f,%.8g,%.8g,%.3e,%.3e,%.3e\n" % (
+                    r["nr"], r["nz"], r["nel"], r["unknowns"], r["rtol"], r["steps"], r["wall"], r["cpu"],
+                    1e3 * r["wall"] / r["steps"], r["peak"], r["final"], *r["err"]))
+    write_csv(runs + [dict(ref, err=(0.0, 0.0, 0.0))], "w")
     md = []
     md.append("Thesis scene (examples/thesis_unconfined.ini: 15 %% in 30 s, hold to 1200 s, every effect on), "
-              "Q9/Q4 elements graded towards the draining edge, IDA with the LAPACK band LU, %s thread(s). "
+              "Q9/Q4 elements graded towards the draining edge, IDA with the default linear solver "
+              "(`linear = auto`: LAPACK band LU below 400 unknowns, KLU from there on), %s thread(s). "
               "Errors against the finest run (%d x %d, rtol %g: peak %.5f N, %.5f N at 1200 s). "
               "Wall and CPU time of the whole program (outputs included). **Bold**: peak and "
               "1200 s force within 0.5 %% of the finest run." % (
@@ -126,18 +134,26 @@ def main():
                   "(%.2f s CPU), %d steps, peak error %.2e, 1200 s error %.2e." % (
                       best["nr"], best["nz"], best["rtol"], best["wall"], best["cpu"], best["steps"],
                       best["err"][0], best["err"][1]))
-    # time per step vs elements at one tolerance
+    # time per step vs elements at one tolerance, to larger meshes than the accuracy sweep
     rt0 = 1e-4 if 1e-4 in tols else tols[-1]
-    sel = [r for r in runs if r["rtol"] == rt0] + [ref]
+    sel = [r for r in runs if r["rtol"] == rt0]
+    for nr, nz in big:
+        print("fe_bench: time per step, %d x %d, rtol %g" % (nr, nz, rt0), flush=True)
+        r = run(a, nr, nz, rt0)
+        r["err"] = errors(r, ref)
+        write_csv([r], "a")
+        sel.append(r)
     md.append("")
-    md.append("Time per step vs elements (rtol %g; finest run at its own tolerance):" % rt0)
+    md.append("Time per step vs elements (rtol %g, the default solver; Jacobians per step = IDA's "
+              "factorisations of its Jacobian per accepted step; per factorisation includes the "
+              "consistent-rate problems):" % rt0)
     md.append("")
-    md.append("| elements | unknowns | half bandwidth | steps | ms/step (wall) | ms/step/element | "
+    md.append("| elements | mesh | unknowns | solver | steps | Newton/step | Jacobians/step | "
+              "per factorisation [ms] | ms/step (wall) | ms/step (CPU) | ms/step/element | "
               "solid us/call | permeability us/call | linear solver share |")
-    md.append("|---|---|---|---|---|---|---|---|---|")
+    md.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in sel:
         s = r["summary"]
-        hb = s["unknowns"].split("half bandwidth")[-1].strip()
         mat = s.get("material", "")
         us = re.findall(r"\(([0-9.]+) us/call", mat) + ["?", "?"]
         us_s, us_p = us[0], us[1]
@@ -146,17 +162,32 @@ def main():
             lin = float(tl.split("linear solver ")[1].split()[0]) / float(tl.split()[0])
         except (IndexError, ValueError):
             lin = float("nan")
-        md.append("| %d | %d | %s | %d | %.2f | %.3f | %s | %s | %.1f %% |" % (
-            r["nel"], r["unknowns"], hb, r["steps"], 1e3 * r["wall"] / r["steps"],
+        fac = re.search(r"factorisations ([0-9.]+) ms", tl)
+        newton = re.search(r"([0-9]+) Newton iterations", s.get("steps", ""))
+        jac = re.search(r"\(([0-9.]+) per step\)", s.get("linear", ""))
+        solver = s.get("solver", "")
+        solver = "KLU" if "KLU" in solver else "UMFPACK" if "UMFPACK" in solver else "band LU"
+        md.append("| %d | %d x %d | %d | %s | %d | %.2f | %s | %s | %.2f | %.2f | %.3f | %s | %s | %.1f %% |" % (
+            r["nel"], r["nr"], r["nz"], r["unknowns"], solver, r["steps"],
+            int(newton.group(1)) / r["steps"] if newton else float("nan"), jac.group(1) if jac else "?",
+            fac.group(1) if fac else "?", 1e3 * r["wall"] / r["steps"], 1e3 * r["cpu"] / r["steps"],
             1e3 * r["wall"] / r["steps"] / r["nel"], us_s, us_p, 100 * lin))
     if len(sel) >= 3:
-        xs = [math.log(r["nel"]) for r in sel[:-1]]
-        ys = [math.log(r["wall"] / r["steps"]) for r in sel[:-1]]
-        n = len(xs)
-        mx, my = sum(xs) / n, sum(ys) / n
-        slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+        sel.sort(key=lambda r: r["nel"])
+        fits = []
+        for key in ("wall", "cpu"):
+            xs = [math.log(r["nel"]) for r in sel]
+            ys = [math.log(r[key] / r["steps"]) for r in sel]
+            n = len(xs)
+            mx, my = sum(xs) / n, sum(ys) / n
+            slope = sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+            local = (ys[-1] - ys[-2]) / (xs[-1] - xs[-2])
+            fits.append((slope, local))
         md.append("")
-        md.append("Least-squares fit over the swept meshes: time per step ~ elements^%.2f." % slope)
+        md.append("Time per step ~ elements^p: least-squares fit over %d x %d .. %d x %d p = %.2f (wall), "
+                  "%.2f (CPU); between the two largest meshes (%d x %d, %d x %d) p = %.2f (wall), %.2f (CPU)." % (
+                      sel[0]["nr"], sel[0]["nz"], sel[-1]["nr"], sel[-1]["nz"], fits[0][0], fits[1][0],
+                      sel[-2]["nr"], sel[-2]["nz"], sel[-1]["nr"], sel[-1]["nz"], fits[0][1], fits[1][1]))
     # linear solvers and threads on the larger meshes
     lin_meshes = [(6, 4), (12, 8)] if a.quick else [(8, 6), (16, 12), (24, 18)]
     md.append("")
@@ -167,7 +198,7 @@ def main():
               "assembly [s] |")
     md.append("|---|---|---|---|---|---|---|---|")
     for nr, nz in lin_meshes:
-        for linear, th in [("band", 1), ("klu", 1), ("umfpack", 1), ("band", 2)]:
+        for linear, th in [("band", 1), ("klu", 1), ("umfpack", 1), ("auto", 2)]:
             try:
                 r = run(a, nr, nz, rt0, linear, th)
             except SystemExit as e:
@@ -177,7 +208,8 @@ def main():
             lin = re.search(r"linear solver ([0-9.]+) s \(([0-9]+) factorisations ([0-9.]+) ms", tl)
             asm = re.search(r"assembly ([0-9.]+) s", tl)
             md.append("| %d x %d | %d | %s | %d | %.2f | %s | %s | %s |" % (
-                nr, nz, r["unknowns"], {"band": "LAPACK band LU", "klu": "SUNDIALS KLU", "umfpack": "UMFPACK"}[linear], th,
+                nr, nz, r["unknowns"], {"band": "LAPACK band LU", "klu": "SUNDIALS KLU (AMD)", "umfpack": "UMFPACK",
+                                            "auto": "auto (%s)" % ("KLU" if "KLU" in r["summary"].get("solver", "") else "band LU")}[linear], th,
                 r["wall"], lin.group(1) if lin else "?", lin.group(3) if lin else "?",
                 asm.group(1) if asm else "?"))
     md.append("")
