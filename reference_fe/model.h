@@ -17,7 +17,7 @@
 #include "stats.h"
 
 #define FE_NGP 9          /* 3 x 3 Gauss points per element */
-#define FE_NSTATV 16
+#define FE_NSTATV CART_NSTATV_CACHE   /* the 23 of umat/README.md and the plan cache */
 
 typedef struct fe_gp {
     double X[3];                       /* mm reference coordinates R, Z, 0 (COORDS) */
