@@ -41,22 +41,28 @@ void cart_umat_fatal(const char *msg)
 }
 
 /* Checksum of the cache slots from the depth to the end of the plan (the PROPS are compared
- * exactly): catches a host that interpolates or edits state variables.  Four independent
- * multiply-xor lanes over the bits; < 2^52, so it is stored exactly as a double. */
+ * exactly): catches a host that interpolates or edits state variables.  Four lanes; each step
+ * rotates a lane by a constant (so a value's position matters) and xors in the next value's
+ * bits: one cycle per value, no multiply chain.  The lanes are mixed once at the end; < 2^52,
+ * so it is stored exactly as a double. */
 #define CACHE_SUMMED (CART_SVC_PROPS - CART_SVC_XI)
 _Static_assert(CACHE_SUMMED % 4 == 0, "four lanes");
+#define ROTL64(x, r) (((x) << (r)) | ((x) >> (64 - (r))))
+
 double cart_umat_cache_sum(const double *c)
 {
     uint64_t h0 = 0x9e3779b97f4a7c15u, h1 = 0xc2b2ae3d27d4eb4fu, h2 = 0x165667b19e3779f9u,
              h3 = 0x27d4eb2f165667c5u, w[4];
     for (const double *v = c + CART_SVC_XI; v < c + CART_SVC_PROPS; v += 4) {
         memcpy(w, v, sizeof w);
-        h0 = (h0 ^ w[0]) * 0x100000001b3u;
-        h1 = (h1 ^ w[1]) * 0x100000001b3u;
-        h2 = (h2 ^ w[2]) * 0x100000001b3u;
-        h3 = (h3 ^ w[3]) * 0x100000001b3u;
+        h0 = ROTL64(h0, 5) ^ w[0];
+        h1 = ROTL64(h1, 11) ^ w[1];
+        h2 = ROTL64(h2, 17) ^ w[2];
+        h3 = ROTL64(h3, 23) ^ w[3];
     }
-    uint64_t x = h0 ^ (h1 >> 17) ^ (h2 << 11) ^ (h3 >> 29);
+    uint64_t x = (h0 * 0x100000001b3u) ^ (h1 * 0xff51afd7ed558ccdu) ^
+                 (h2 * 0xc4ceb9fe1a85ec53u) ^ (h3 * 0x9e3779b97f4a7c15u);
+    x ^= x >> 29;
     return (double)(x >> 12);
 }
 
@@ -142,7 +148,8 @@ int cart_umat_point(const double *props, int nprops, double *statev, int nstatv,
         out[CART_SV_B] = plan.dens.b;
         for (int k = 0; k < 3; k++) out[CART_SV_K + k] = plan.R_K[3 * k + 2];
         out[CART_SV_PHISHOM] = phishom;
-        for (int k = CART_SV_J; k < CART_NSTATV_MAX && k < nstatv; k++) statev[k] = out[k];
+        int n = nstatv < CART_NSTATV_MAX ? nstatv : CART_NSTATV_MAX;
+        if (n > CART_SV_J) memcpy(statev + CART_SV_J, out + CART_SV_J, (size_t)(n - CART_SV_J) * sizeof *out);
     } else {
         /* a finite fallback tangent: the reference-state one; where even that is not finite
          * (parameters at the edge of the double range), zero: always defined */
