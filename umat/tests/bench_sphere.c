@@ -443,34 +443,40 @@ int main(int argc, char **argv)
     char err[256];
     cart_params_to_props(&p, props, err, sizeof err);
     setenv("CARTUMAT_QUIET", "1", 1);
-    umat_io io;
-    memset(&io, 0, sizeof io);
-    memcpy(io.F, defs[0].F, sizeof io.F);
-    io.coords[2] = 0.5;
-    io.ntens = 6;
-    io.nstatv = 16;
-    io.cmname = "CART";
-    long n = 0;
-    double t0 = now();
-    while (now() - t0 < budget * 4) {
-        io.pnewdt = 1e30;
-        umat_call(&io, props, 21);
-        n++;
+    /* umat_ without and with the plan cache (umat/README.md; the first call fills it) and the
+     * kernel alone on a prebuilt plan, in 7 alternating rounds, the fastest of each: a ratio
+     * measured in the same run, not across load changes */
+    umat_io io[2];
+    memset(io, 0, sizeof io);
+    for (int c = 0; c < 2; c++) {
+        memcpy(io[c].F, defs[0].F, sizeof io[c].F);
+        io[c].coords[2] = 0.5;
+        io[c].ntens = 6;
+        io[c].nstatv = c ? CART_NSTATV_CACHE : 16;
+        io[c].cmname = "CART";
     }
-    double t_umat = (now() - t0) / n * 1e9;
-    /* the same with the plan cache in STATEV (umat/README.md): the first call fills it */
-    io.nstatv = CART_NSTATV_CACHE;
-    n = 0;
-    t0 = now();
-    while (now() - t0 < budget * 4) {
-        io.pnewdt = 1e30;
-        umat_call(&io, props, 21);
-        n++;
-    }
-    double t_cached = (now() - t0) / n * 1e9;
     cart_plan pl;
     tm_plan(&pl, &p, 0.5);
-    double t_kernel = time_call(&pl, defs[0].F, budget * 4);
+    double t_umat = INFINITY, t_cached = INFINITY, t_kernel = INFINITY;
+    long n;
+    double t0;
+    for (int round = 0; round < 7; round++) {
+        for (int c = 0; c < 2; c++) {
+            n = 0;
+            t0 = now();
+            while (now() - t0 < budget) {
+                for (int k = 0; k < 16; k++) {
+                    io[c].pnewdt = 1e30;
+                    umat_call(&io[c], props, 21);
+                }
+                n += 16;
+            }
+            double t = (now() - t0) / n * 1e9;
+            if (c) t_cached = fmin(t_cached, t);
+            else t_umat = fmin(t_umat, t);
+        }
+        t_kernel = fmin(t_kernel, time_call(&pl, defs[0].F, budget));
+    }
     cart_perm_result kr;
     n = 0;
     t0 = now();
@@ -479,7 +485,8 @@ int main(int argc, char **argv)
         n++;
     }
     double t_perm = (now() - t0) / n * 1e9;
-    printf("\nHost view (thesis depth model, xi = 0.5, unconfined 15%%, tol 1e-6): umat_ call %.0f ns "
+    printf("\nHost view (thesis depth model, xi = 0.5, unconfined 15%%, tol 1e-6; fastest of 7 "
+           "alternating rounds): umat_ call %.0f ns "
            "(kernel alone %.0f ns, %.2fx; the rest is PROPS unpacking, checks and the plan); with "
            "the plan cache in STATEV (NSTATV %d) %.0f ns (%.2fx the kernel); "
            "permeability hook with tangent (z_tol 1e-8, %d directions) %.0f ns.\n",
