@@ -147,7 +147,7 @@ int fe_element(fe_model *m, int e, const double *ue, const double *ve, const dou
         double trv = lv[0] + lv[3] + lv[4];
         cart_perm_result pr;
         pr.status = 0;
-        int need_perm = res || (jac && !ic);
+        int need_perm = (res && !(flags & FE_MOMENTUM)) || (jac && !ic);
         if (need_perm) {
             if (fe_perm(g, F, jac && !ic, &pr, st)) {
                 *fail = (fe_fail){e, q, 2, pr.status, J};
@@ -155,7 +155,7 @@ int fe_element(fe_model *m, int e, const double *ue, const double *ve, const dou
             }
         }
         const double *K = pr.K;   /* RR 0, ZZ 1, hoop 2, RZ 3 */
-        if (res) {
+        if (res && need_perm) {
             double WR = -(K[0] * GpR + K[3] * GpZ), WZ = -(K[3] * GpR + K[1] * GpZ);
             for (int k = 0; k < 4; k++)
                 Re[nu + k] += g->w * (g->Np[k] * J * trv - (g->dNpR[k] * WR + g->dNpZ[k] * WZ));

@@ -383,7 +383,7 @@ int fe_reaction(fe_model *m, double t, const double *y, double *force)
     const fe_mesh *me = &m->mesh;
     const int *top = m->top;
     int n = me->nr;
-    element_loop(m, t, y, NULL, 0.0, FE_RES, top, n);
+    element_loop(m, t, y, NULL, 0.0, FE_RES | FE_MOMENTUM, top, n);
     if (m->fail.elem >= 0) return 1;
     double react = 0.0;
     for (int k = 0; k < n; k++) {

@@ -68,7 +68,9 @@ enum {
     FE_JAC = 2,        /* dF/dy + cj dF/dy' into the matrix */
     FE_IC = 4,         /* with FE_JAC: momentum rows from dF/dy, mass rows from dF/dy' only;
                           rhs receives -(dF_momentum/du_platen) * platen velocity */
-    FE_REACT = 8       /* reaction: axial force on the platen, N (compressive positive) */
+    FE_REACT = 8,      /* reaction: axial force on the platen, N (compressive positive) */
+    FE_MOMENTUM = 16   /* with FE_RES: the momentum rows only (no permeability evaluated; the
+                          mass rows of Re are left zero): all the platen reaction needs */
 };
 
 /* Matrix target for the assembly: LAPACK/SUNDIALS band storage (element (i, j) at

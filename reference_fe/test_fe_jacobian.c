@@ -154,6 +154,15 @@ static void patch_test(int q8)
            worst, force);
     CHECK(worst <= 1e-10 * fabs(force), "patch test %s: interior residual %.3g N vs force %.3g N",
           q8 ? "Q8" : "Q9", worst, force);
+    /* the output's reaction (top row, momentum rows only, no permeability) is the same force */
+    for (int k = 0; k < me->nnode; k++)
+        if (me->dof_p[k] >= 0) y[me->dof_p[k]] = 0.01 * me->Z[k];   /* a pressure that counts */
+    double f_full = 0, f_out = 0;
+    bad = fe_eval(&m, t, y, NULL, 0, FE_RES | FE_REACT, r, NULL, NULL, &f_full) ||
+          fe_reaction(&m, t, y, &f_out);
+    CHECK(!bad && f_out == f_full && f_full != 0,
+          "%s: reaction of the momentum rows %.17g N != of the full residual %.17g N",
+          q8 ? "Q8" : "Q9", f_out, f_full);
     free(y);
     free(r);
     fe_model_free(&m);

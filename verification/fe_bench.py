@@ -28,6 +28,9 @@ SCENE = "examples/thesis_unconfined.ini"
 TARGET = 0.005
 
 
+REPEAT = 3   # runs per mesh of the time-per-step sweep
+
+
 def run(a, nr, nz, rtol, linear="auto", threads=0):
     out = os.path.join(a.out, "fe_%dx%d_%g_%s_t%d" % (nr, nz, rtol, linear, threads))
     cmd = [os.path.join(a.bin, "reference_fe"), SCENE, "--quiet", "--out", out,
@@ -135,18 +138,25 @@ def main():
                       best["nr"], best["nz"], best["rtol"], best["wall"], best["cpu"], best["steps"],
                       best["err"][0], best["err"][1]))
     # time per step vs elements at one tolerance, to larger meshes than the accuracy sweep
+    # (each mesh the fastest of REPEAT runs: one slow run on a shared machine would bend the fit)
     rt0 = 1e-4 if 1e-4 in tols else tols[-1]
-    sel = [r for r in runs if r["rtol"] == rt0]
+    sel = []
+    for r0 in [r for r in runs if r["rtol"] == rt0]:
+        r = min([r0] + [run(a, r0["nr"], r0["nz"], rt0) for _ in range(REPEAT - 1)],
+                key=lambda r: r["wall"])
+        r["err"] = errors(r, ref)
+        sel.append(r)
     for nr, nz in big:
-        print("fe_bench: time per step, %d x %d, rtol %g" % (nr, nz, rt0), flush=True)
-        r = run(a, nr, nz, rt0)
+        print("fe_bench: time per step, %d x %d, rtol %g (fastest of %d)" % (nr, nz, rt0, REPEAT),
+              flush=True)
+        r = min((run(a, nr, nz, rt0) for _ in range(REPEAT)), key=lambda r: r["wall"])
         r["err"] = errors(r, ref)
         write_csv([r], "a")
         sel.append(r)
     md.append("")
     md.append("Time per step vs elements (rtol %g, the default solver; Jacobians per step = IDA's "
               "factorisations of its Jacobian per accepted step; per factorisation includes the "
-              "consistent-rate problems):" % rt0)
+              "consistent-rate problems; each mesh the fastest of %d runs):" % (rt0, REPEAT))
     md.append("")
     md.append("| elements | mesh | unknowns | solver | steps | Newton/step | Jacobians/step | "
               "per factorisation [ms] | ms/step (wall) | ms/step (CPU) | ms/step/element | "
