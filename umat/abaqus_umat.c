@@ -102,8 +102,7 @@ static int point_plan(const double *props, int nprops, double *statev, int nstat
                       const double *coords, cart_plan *plan, double *phishom, char *err,
                       size_t errlen)
 {
-    if (nstatv >= CART_NSTATV_MIN && cache_load(props, nprops, statev, nstatv, plan, phishom))
-        return CART_OK;
+    if (cache_load(props, nprops, statev, nstatv, plan, phishom)) return CART_OK;
     cart_params p;
     int rc = cart_params_from_props(&p, props, nprops, err, errlen);
     if (rc) return rc;

@@ -38,6 +38,15 @@ static inline int tm_plan(cart_plan *pl, const cart_params *p, double xi)
     return rc;
 }
 
+/* the meridian rule's independent reference: Gauss-Legendre in Theta (64 points per piece)
+ * instead of the closed form, 128 fixed longitudes instead of the nested levels */
+static inline void tm_fixed_order(cart_plan *pl)
+{
+    pl->n_theta = 64;
+    pl->n_phi = 128;
+    pl->phi_adapt = 0;
+}
+
 /* random F with entries I + U(-s, s), rescaled to det F = J in [Jlo, Jhi] */
 static inline void tm_random_F(unsigned long long *seed, double s, double Jlo, double Jhi, double F[9])
 {

@@ -115,9 +115,7 @@ static int calibrate(void)
         tm_params(&p, cb[ib], K);
         cart_plan ref;
         tm_plan(&ref, &p, 0.5);
-        ref.n_theta = 64;
-        ref.n_phi = 128;
-        ref.phi_adapt = 0;
+        tm_fixed_order(&ref);
         double full[SYM4_N], sc = 0.0, R[CAL_NF + CAL_NS][SYM4_N];
         sphere_full_moments(&ref.dens, full);
         for (int k = 0; k < SYM4_N; k++) sc = fmax(sc, fabs(full[k]));
@@ -360,9 +358,7 @@ int main(int argc, char **argv)
             tm_params(&p, bs[ib], K);
             cart_plan ref;
             tm_plan(&ref, &p, 0.5);
-            ref.n_theta = 64;
-            ref.n_phi = 128;
-            ref.phi_adapt = 0;
+            tm_fixed_order(&ref);
             cart_result rr;
             cart_point(&ref, defs[d].F, CART_FRAME_SPATIAL, CART_WANT_ALL, &rr);
             for (int c = 0; c < NCFG; c++) {

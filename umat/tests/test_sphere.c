@@ -107,9 +107,7 @@ static void tolerance_honoured(void)
             cart_plan pl;
             tm_plan(&pl, &p, 0.5);
             cart_plan ref = pl;
-            ref.n_theta = 64;
-            ref.n_phi = 128;
-            ref.phi_adapt = 0;
+            tm_fixed_order(&ref);
             double worst = 0, sc = scale_of(&pl.dens);
             for (int k = 0; k < 25; k++) {
                 double F[9], D[6], A[SYM4_N], R[SYM4_N];
@@ -237,9 +235,7 @@ static void shear_double_root(void)
             if (ng <= 0) continue;
             double sc = scale_of(&pl.dens), e = 0;
             cart_plan ref = pl;
-            ref.n_theta = 64;
-            ref.n_phi = 128;
-            ref.phi_adapt = 0;
+            tm_fixed_order(&ref);
             sphere_meridian(&ref, D, R);
             for (int i = 0; i < SYM4_N; i++) e = fmax(e, fabs(G[i] - R[i]) / sc);
             CHECK(e < 1e-11, "b %g, shear %g: graded reference vs 64 x 128 rule %.2e", bs[ib], g, e);

@@ -56,14 +56,6 @@ static const char *mode_name(int frame)
 
 /* ------------------------------------------------------------------ kinematics */
 /* u = (F - I) X + c by least squares over all nodes; returns the largest fit residual */
-static double fit_F(const frd_file *f, const double *u, double F[9])
-{
-    double G[9], c[3];
-    double res = ccx_fit_affine(f->nnode, f->X, u, 3, 3, G, c);
-    for (int k = 0; k < 9; k++) F[k] = G[k] + (k % 4 == 0);
-    return res;
-}
-
 /* first Piola P = J sigma F^-T (row-major) */
 static void first_piola(const double F[9], const double sigma[6], double P[9])
 {
@@ -171,20 +163,8 @@ int main(int argc, char **argv)
     const char *cm = ccx_host_cmname(m.name, &host);
     int frame = cart_umat_mode(cm, strlen(cm));
     cart_params p;
-    if (cart_params_from_props(&p, m.props, 21, err, sizeof err)) {
-        fprintf(stderr, "ccx_compare: %s: %s\n", deck, err);
-        return 2;
-    }
-    if (p.depth_comp || p.depth_b) {
-        fprintf(stderr, "ccx_compare: %s: depth-dependent material; the homogeneous comparison "
-                "needs a uniform one\n", deck);
-        return 2;
-    }
     cart_plan plan;
-    if (cart_plan_init(&plan, &p, 0.5, err, sizeof err)) {
-        fprintf(stderr, "ccx_compare: %s: %s\n", deck, err);
-        return 2;
-    }
+    if (ccx_uniform_plan("ccx_compare", deck, &m, 0, &p, &plan)) return 2;
     frd_file f;
     if (frd_read(frdpath, &f, err, sizeof err)) {
         fprintf(stderr, "ccx_compare: %s\n", err);
@@ -205,7 +185,6 @@ int main(int argc, char **argv)
                 "sigma33 (MPa),homogeneity (-),stress_err (-),rf_err (-),equil_err (-),"
                 "P_axial_ccx (MPa),P_axial_uniaxial (MPa)\n");
     }
-    double *u = malloc(sizeof(double) * 3 * (size_t)f.nnode);
     double worst_s = 0, worst_rf = 0, worst_eq = 0, worst_h = 0, worst_lat = 0, worst_x = 0;
     int ninc = 0, bad = 0;
     double lat[2] = {1.0, 1.0};
@@ -221,10 +200,8 @@ int main(int argc, char **argv)
             bad = 1;
             continue;
         }
-        for (int k = 0; k < f.nnode; k++)
-            for (int i = 0; i < 3; i++) u[3 * k + i] = D->val[(size_t)D->ncomp * k + i];
         double F[9];
-        double h = fit_F(&f, u, F) / fmax(L[0], fmax(L[1], L[2]));   /* relative to the size */
+        double h = ccx_fit_F(f.nnode, f.X, D->val, D->ncomp, F) / fmax(L[0], fmax(L[1], L[2]));   /* relative to the size */
         cart_result r;
         if (cart_point(&plan, F, CART_FRAME_SPATIAL, CART_WANT_STRESS, &r)) {
             fprintf(stderr, "ccx_compare: step %d increment %d: cart_point: %s\n", D->step, D->inc,
@@ -254,23 +231,18 @@ int main(int argc, char **argv)
         double P[9], erf = 0, pmax = 0;
         first_piola(F, r.stress, P);
         for (int a = 0; a < 3; a++) {
-            double A0 = L[(a + 1) % 3] * L[(a + 2) % 3], sum[3] = {0, 0, 0};
-            for (int k = 0; k < f.nnode; k++)
-                if (fabs(f.X[3 * k + a] - hi[a]) <= 1e-12 * (1 + fabs(hi[a])))
-                    for (int i = 0; i < 3; i++) sum[i] += R->val[(size_t)R->ncomp * k + i];
+            double A0 = L[(a + 1) % 3] * L[(a + 2) % 3];
             for (int i = 0; i < 3; i++) {
                 pmax = fmax(pmax, fabs(P[3 * i + a] * A0));
-                erf = fmax(erf, fabs(sum[i] - P[3 * i + a] * A0));
+                erf = fmax(erf, fabs(frd_face_sum(&f, R, a, hi[a], i) - P[3 * i + a] * A0));
             }
         }
         erf /= pmax;
         double eeq = 0, elat = 0, Pccx = NAN, Pu = NAN;
         if (uni) {
             int a = uni - 1;
-            double A0 = L[(a + 1) % 3] * L[(a + 2) % 3], sum = 0, resid = 1;
-            for (int k = 0; k < f.nnode; k++)
-                if (fabs(f.X[3 * k + a] - hi[a]) <= 1e-12 * (1 + fabs(hi[a])))
-                    sum += R->val[(size_t)R->ncomp * k + a];
+            double A0 = L[(a + 1) % 3] * L[(a + 2) % 3], resid = 1;
+            double sum = frd_face_sum(&f, R, a, hi[a], a);
             Pu = uniaxial_P(&plan, a, F[4 * a], lat, &resid);
             Pccx = sum / A0;
             eeq = isfinite(Pu) ? fabs(Pccx - Pu) / fabs(Pu) : HUGE_VAL;
@@ -288,7 +260,6 @@ int main(int argc, char **argv)
                     "%.17g\n", D->step, D->inc, F[0], F[4], F[8], mat3_det(F), r.stress[0],
                     r.stress[1], r.stress[2], h, es, erf, eeq, Pccx, Pu);
     }
-    free(u);
     frd_free(&f);
     if (out) fclose(out);
     if (!ninc) {

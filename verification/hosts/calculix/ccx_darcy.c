@@ -103,23 +103,9 @@ int main(int argc, char **argv)
         return 2;
     }
     /* mechanical PROPS, then the permeability fields from the thermal PROPS */
-    cart_params p, tp;
-    if (cart_params_from_props(&p, m.props, 21, err, sizeof err) ||
-        cart_umatht_props(&tp, m.tprops, 6, err, sizeof err)) {
-        fprintf(stderr, "ccx_darcy: %s: %s\n", deck, err);
-        return 2;
-    }
-    cart_params_copy_perm(&p, &tp);
-    if (p.depth_comp || p.depth_b || p.depth_k) {
-        fprintf(stderr, "ccx_darcy: %s: depth-dependent material; the homogeneous comparison "
-                "needs a uniform one\n", deck);
-        return 2;
-    }
+    cart_params p;
     cart_plan plan;
-    if (cart_plan_init(&plan, &p, 0.5, err, sizeof err)) {
-        fprintf(stderr, "ccx_darcy: %s: %s\n", deck, err);
-        return 2;
-    }
+    if (ccx_uniform_plan("ccx_darcy", deck, &m, 1, &p, &plan)) return 2;
     int frame = cart_umat_mode(m.name, strlen(m.name));   /* what umatht_ sees: the full name */
 
     frd_file f;
@@ -142,17 +128,13 @@ int main(int argc, char **argv)
         frd_free(&f);
         return 2;
     }
-    double *u = malloc(sizeof(double) * 3 * (size_t)f.nnode);
     double *pt = malloc(sizeof(double) * (size_t)f.nnode);
-    if (!u || !pt) {
+    if (!pt) {
         fprintf(stderr, "ccx_darcy: out of memory\n");
         return 2;
     }
-    for (int k = 0; k < f.nnode; k++)
-        for (int i = 0; i < 3; i++) u[3 * k + i] = D->val[(size_t)D->ncomp * k + i];
-    double F[9], G9[9], c3[3];
-    double hom = ccx_fit_affine(f.nnode, f.X, u, 3, 3, G9, c3) / size;
-    for (int k = 0; k < 9; k++) F[k] = G9[k] + (k % 4 == 0);
+    double F[9];
+    double hom = ccx_fit_F(f.nnode, f.X, D->val, D->ncomp, F) / size;
     cart_perm_result kr;
     if (cart_permeability(&plan, F, 0, &kr) != CART_OK) {
         fprintf(stderr, "ccx_darcy: cart_permeability at the fitted F: %s\n",
@@ -224,11 +206,8 @@ int main(int argc, char **argv)
         /* reactions: what enters at face X_a = max is -W_a A0 */
         double Wr[3], erfl = 0;
         for (int a = 0; a < 3; a++) {
-            double A0 = L[(a + 1) % 3] * L[(a + 2) % 3], sum = 0;
-            for (int k = 0; k < f.nnode; k++)
-                if (fabs(f.X[3 * k + a] - hi[a]) <= 1e-12 * (1 + fabs(hi[a])))
-                    sum += R->val[(size_t)R->ncomp * k];
-            Wr[a] = -sum / A0;
+            double A0 = L[(a + 1) % 3] * L[(a + 2) % 3];
+            Wr[a] = -frd_face_sum(&f, R, a, hi[a], 0) / A0;
             erfl = fmax(erfl, fabs(Wr[a] - W[a]));
         }
         erfl /= wmax;
@@ -249,7 +228,6 @@ int main(int argc, char **argv)
                     W[2], Wr[0], Wr[1], Wr[2], lin, eho, erfl, efl);
     }
     if (out) fclose(out);
-    free(u);
     free(pt);
     frd_free(&f);
     if (!ninc) {

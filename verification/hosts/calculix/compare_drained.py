@@ -11,23 +11,19 @@ scaled by 360 / SECTOR_DEG, uN -> N) and the three zonal strains, relative diffe
 at every ccx increment whose platen displacement the reference stored.  One PASS/FAIL line;
 exit status 1 when a difference exceeds --tol (default 5e-3, issue 6's 0.5 %).
 """
-import csv
 import sys
 
-
-def rows(path):
-    with open(path) as f:
-        r = [x for x in csv.reader(line for line in f if not line.startswith("#"))]
-    return r[0], [[float(v) for v in x] for x in r[1:] if x]
+from ccx_csv import options, rows
 
 
 def main(argv):
     if len(argv) < 4 or "--help" in argv:
         print(__doc__)
         return 0 if "--help" in argv else 2
-    tol = 5e-3
-    if "--tol" in argv:
-        tol = float(argv[argv.index("--tol") + 1])
+    opt = options(argv, "compare_drained.py", 5e-3)
+    if opt is None:
+        return 2
+    tol = opt[0]
     _, ccx = rows(argv[1])
     head, ref = rows(argv[2])
     col = {name: i for i, name in enumerate(head)}

@@ -11,14 +11,9 @@ difference at the end of the ramp (30 s) and at the last time, and the zonal str
 One PASS/FAIL line (force history within --tol, default 5e-3); --plot draws both histories.
 """
 import bisect
-import csv
 import sys
 
-
-def rows(path):
-    with open(path) as f:
-        r = [x for x in csv.reader(line for line in f if not line.startswith("#"))]
-    return r[0], [[float(v) for v in x] for x in r[1:] if x]
+from ccx_csv import options, rows
 
 
 def interp(ts, vs, t):
@@ -35,17 +30,10 @@ def main(argv):
     if len(argv) < 4 or "--help" in argv:
         print(__doc__)
         return 0 if "--help" in argv else 2
-    tol, plot = 5e-3, None
-    rest = argv[4:]
-    while rest:
-        if rest[0] == "--tol":
-            tol = float(rest[1])
-        elif rest[0] == "--plot":
-            plot = rest[1]
-        else:
-            print("compare_transient.py: unknown option %s" % rest[0], file=sys.stderr)
-            return 2
-        rest = rest[2:]
+    opt = options(argv, "compare_transient.py", 5e-3, plot=True)
+    if opt is None:
+        return 2
+    tol, plot = opt
     _, ccx = rows(argv[1])
     head, ref = rows(argv[2])
     col = {n: i for i, n in enumerate(head)}

@@ -9,31 +9,23 @@ force_N, stress_MPa, pressure_MPa).  The sector's force is scaled to the whole c
 relative to the analytic peak pressure, each the largest over the stored times; also the force
 at the end of the ramp and at the last time.  One PASS/FAIL line; exit status 1 on a miss.
 """
-import csv
 import sys
+
+from ccx_csv import options, rows
 
 
 def read(path):
-    with open(path) as f:
-        rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))]
-    return [[float(v) for v in r] for r in rows[1:] if r]
+    return rows(path)[1]
 
 
 def main(argv):
     if len(argv) < 4 or "--help" in argv:
         print(__doc__)
         return 0 if "--help" in argv else 2
-    tol, plot = 0.02, None
-    rest = argv[4:]
-    while rest:
-        if rest[0] == "--tol":
-            tol = float(rest[1])
-        elif rest[0] == "--plot":
-            plot = rest[1]
-        else:
-            print("compare_unconfined.py: unknown option %s" % rest[0], file=sys.stderr)
-            return 2
-        rest = rest[2:]
+    opt = options(argv, "compare_unconfined.py", 0.02, plot=True)
+    if opt is None:
+        return 2
+    tol, plot = opt
     ccx = read(argv[1])
     ana = {round(r[0], 6): r for r in read(argv[2])}
     scale = 360.0 / float(argv[3]) * 1e-6       # sector -> cylinder, uN -> N

@@ -179,3 +179,34 @@ double ccx_fit_affine(int n, const double *X, const double *v, int stride, int n
         }
     return res;
 }
+
+double ccx_fit_F(int n, const double *X, const double *u, int stride, double F[9])
+{
+    double G[9], c[3];
+    double res = ccx_fit_affine(n, X, u, stride, 3, G, c);
+    for (int k = 0; k < 9; k++) F[k] = G[k] + (k % 4 == 0);
+    return res;
+}
+
+int ccx_uniform_plan(const char *tool, const char *deck, const ccx_material *m, int perm,
+                     cart_params *p, cart_plan *plan)
+{
+    char err[512];
+    cart_params tp;
+    if (cart_params_from_props(p, m->props, 21, err, sizeof err) ||
+        (perm && cart_umatht_props(&tp, m->tprops, 6, err, sizeof err))) {
+        fprintf(stderr, "%s: %s: %s\n", tool, deck, err);
+        return 2;
+    }
+    if (perm) cart_params_copy_perm(p, &tp);
+    if (p->depth_comp || p->depth_b || (perm && p->depth_k)) {
+        fprintf(stderr, "%s: %s: depth-dependent material; the homogeneous comparison needs a "
+                "uniform one\n", tool, deck);
+        return 2;
+    }
+    if (cart_plan_init(plan, p, 0.5, err, sizeof err)) {
+        fprintf(stderr, "%s: %s: %s\n", tool, deck, err);
+        return 2;
+    }
+    return 0;
+}

@@ -5,6 +5,7 @@
  * p = p0 + G.X).  Units are the deck's (the shipped decks: um, uN, MPa, s). */
 #ifndef CCX_DECK_H
 #define CCX_DECK_H
+#include "cartumat.h"
 #include <stddef.h>
 
 typedef struct ccx_material {
@@ -27,4 +28,13 @@ const char *ccx_host_cmname(const char *name, const char **host);
  * largest absolute fit residual. */
 double ccx_fit_affine(int n, const double *X, const double *v, int stride, int nv, double *G,
                       double *c);
+/* The uniform material of a deck for the homogeneous comparisons: its PROPS (with perm, also
+ * the permeability part of its thermal PROPS) as parameters and the plan at xi = 0.5.  0, or 2
+ * with "tool: deck: ..." on stderr (invalid PROPS, a depth-dependent material). */
+int ccx_uniform_plan(const char *tool, const char *deck, const ccx_material *m, int perm,
+                     cart_params *p, cart_plan *plan);
+
+/* The homogeneous F = I + G (row-major) of nodal displacements u[stride*k + i], i < 3, by
+ * ccx_fit_affine; returns its largest residual (mm). */
+double ccx_fit_F(int n, const double *X, const double *u, int stride, double F[9]);
 #endif

@@ -242,3 +242,12 @@ void frd_bbox(const frd_file *f, double lo[3], double hi[3])
             hi[a] = fmax(hi[a], f->X[3 * k + a]);
         }
 }
+
+double frd_face_sum(const frd_file *f, const frd_block *b, int a, double xa, int comp)
+{
+    double sum = 0.0;
+    for (int k = 0; k < f->nnode; k++)
+        if (fabs(f->X[3 * k + a] - xa) <= 1e-12 * (1 + fabs(xa)))
+            sum += b->val[(size_t)b->ncomp * k + comp];
+    return sum;
+}

@@ -38,4 +38,7 @@ int frd_node_index(const frd_file *f, int id);
 const frd_block *frd_find_block(const frd_file *f, const char *name, int step, int inc);
 /* bounding box of the reference node coordinates: lo[3], hi[3] (mm) */
 void frd_bbox(const frd_file *f, double lo[3], double hi[3]);
+/* sum of component comp of block b over the nodes on the face X_a = xa (to 1e-12 relative):
+ * a face's reaction (FORC, RFL) */
+double frd_face_sum(const frd_file *f, const frd_block *b, int a, double xa, int comp);
 #endif

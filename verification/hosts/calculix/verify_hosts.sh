@@ -38,6 +38,9 @@ unset CARTUMAT_QUIET
 npass=0 nfail=0
 
 say() { echo "$*"; echo "$*" >> "$SUMMARY"; }
+# a check's verdict line, counted
+pass() { say "$*"; npass=$((npass + 1)); }
+fail() { say "$*"; nfail=$((nfail + 1)); }
 
 # run_ccx BIN NAME: fresh directory, run, leave ccx.log / ccx.err there; returns ccx's status
 run_ccx() {
@@ -88,11 +91,11 @@ run_case() {
             [ $crc = 0 ] || line="FAIL ${line#PASS }"
         fi
         if [ $crc = 0 ]; then
-            say "$line; ccx: $it, $secs s"; npass=$((npass + 1)); return
+            pass "$line; ccx: $it, $secs s"; return
         fi
-        say "$line; ccx: $it"; nfail=$((nfail + 1)); return
+        fail "$line; ccx: $it"; return
     fi
-    say "FAIL $name: $why"; nfail=$((nfail + 1))
+    fail "FAIL $name: $why"
 }
 
 # run_darcy NAME: step 1 mechanical (checked by COMPARE), step 2 steady Darcy flow through
@@ -117,11 +120,11 @@ run_darcy() {
         [ -n "$mline" ] || mline="FAIL step 1: $(cat "$d/compare.err")"
         mline=$(echo "$mline" | sed 's/ (ccx extrapolation factor [^)]*)//; s/, homogeneity.*//')
         if [ $drc = 0 ] && [ $crc = 0 ]; then
-            say "$line; mechanical $mline; ccx $secs s"; npass=$((npass + 1)); return
+            pass "$line; mechanical $mline; ccx $secs s"; return
         fi
-        say "FAIL ${line#PASS }; mechanical $mline"; nfail=$((nfail + 1)); return
+        fail "FAIL ${line#PASS }; mechanical $mline"; return
     fi
-    say "FAIL $name: $why"; nfail=$((nfail + 1))
+    fail "FAIL $name: $why"
 }
 
 # terz_check NAME: ccx_terzaghi on the run of NAME against the exact solution of the
@@ -145,11 +148,11 @@ run_terzaghi() {
         line=$(terz_check "$name"); trc=$?
         [ -n "$line" ] || line="FAIL $name: $(cat "$d/terzaghi.err")"
         if [ $trc = 0 ]; then
-            say "$line; ccx: $it, $secs s"; npass=$((npass + 1)); return
+            pass "$line; ccx: $it, $secs s"; return
         fi
-        say "$line; ccx: $it"; nfail=$((nfail + 1)); return
+        fail "$line; ccx: $it"; return
     fi
-    say "FAIL $name: ccx_biphasic exit status $rc (see $d/ccx.log)"; nfail=$((nfail + 1))
+    fail "FAIL $name: ccx_biphasic exit status $rc (see $d/ccx.log)"
 }
 # plain_coupling NAME: CalculiX's own staggered coupling without the storage must fail
 plain_coupling() {
@@ -159,14 +162,11 @@ plain_coupling() {
     why=$(grep -m1 -o 'solution seems to diverge' "$d/ccx.log")
     if [ $rc != 0 ] || ! grep -q "Job finished" "$d/ccx.log"; then
         line=$(terz_check "$name" 2>/dev/null | sed -n 's/.*\(settlement error [^ ]*\).*\(base pressure error [^ ]*\).*/\1, \2/p')
-        say "PASS negative control: plain staggered coupling (no storage) fails: ccx_biphasic exit $rc (${why:-stopped}) after $(iters "$d/$name.cvg")${line:+; stored increments: $line}"
-        npass=$((npass + 1))
+        pass "PASS negative control: plain staggered coupling (no storage) fails: ccx_biphasic exit $rc (${why:-stopped}) after $(iters "$d/$name.cvg")${line:+; stored increments: $line}"
     elif line=$(terz_check "$name"); then
-        say "FAIL negative control: plain staggered coupling matched Terzaghi ($line)"
-        nfail=$((nfail + 1))
+        fail "FAIL negative control: plain staggered coupling matched Terzaghi ($line)"
     else
-        say "PASS negative control: plain staggered coupling is wrong -- ${line#FAIL }"
-        npass=$((npass + 1))
+        pass "PASS negative control: plain staggered coupling is wrong -- ${line#FAIL }"
     fi
 }
 
@@ -182,27 +182,27 @@ drained_thesis() {
     t1=$(date +%s.%N)
     secs=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }')
     if [ $rc != 0 ] || ! grep -q "Job finished" "$d/ccx.log"; then
-        say "FAIL $name: ccx exit status $rc (see $d/ccx.log)"; nfail=$((nfail + 1)); return
+        fail "FAIL $name: ccx exit status $rc (see $d/ccx.log)"; return
     fi
     want=$("$PROPS" "$scene" --depth-axis 3 --length-scale 1000 --thickness 1 | sed -n 2,4p |
            tr ',' '\n' | awk 'NF { printf "%.15g\n", $1 }')
     have=$("$CMP" --deck "$d/$name.inp" --props | awk '{ printf "%.15g\n", $3 }')
     if [ -z "$want" ] || [ "$want" != "$have" ]; then
-        say "FAIL $name: the deck's PROPS are not ccx_props of $scene"; nfail=$((nfail + 1)); return
+        fail "FAIL $name: the deck's PROPS are not ccx_props of $scene"; return
     fi
     if ! "$REFFE" "$scene" --set effects.fluid=off --set mesh.element=q8 --quiet \
             --out "$d/reference_fe" > "$d/reference_fe.log" 2>&1; then
-        say "FAIL $name: reference_fe failed (see $d/reference_fe.log)"; nfail=$((nfail + 1)); return
+        fail "FAIL $name: reference_fe failed (see $d/reference_fe.log)"; return
     fi
     "$HIST" --frd "$d/$name.frd" --face 3 --line 1 --zones 0,500,900,1000 --out "$d/history.csv" \
-        2> "$d/history.err" || { say "FAIL $name: $(cat "$d/history.err")"; nfail=$((nfail + 1)); return; }
+        2> "$d/history.err" || { fail "FAIL $name: $(cat "$d/history.err")"; return; }
     line=$(/usr/bin/python3 "$HERE/compare_drained.py" "$d/history.csv" \
            "$d/reference_fe/series.csv" 5 --tol 5e-3); crc=$?
     it=$(iters "$d/$name.cvg")
     if [ $crc = 0 ]; then
-        say "$line; PROPS = ccx_props of the scene; ccx: $it, $secs s"; npass=$((npass + 1))
+        pass "$line; PROPS = ccx_props of the scene; ccx: $it, $secs s"
     else
-        say "${line:-FAIL $name: compare_drained.py exit $crc}"; nfail=$((nfail + 1))
+        fail "${line:-FAIL $name: compare_drained.py exit $crc}"
     fi
 }
 
@@ -217,58 +217,35 @@ negative_control() {
     "$CMP" --deck "$d/$name.inp" --frd "$d/$name.frd" --label dummy > "$d/compare.txt" \
         2> "$d/compare.err"; crc=$?
     if [ "$nb" = 0 ] && [ $crc != 0 ]; then
-        say "PASS negative control: ccx linked without libcartumat (CalculiX's dummy umat.f) is caught: no banner, ccx_compare exit $crc ($(head -1 "$d/compare.err"))"
-        npass=$((npass + 1))
+        pass "PASS negative control: ccx linked without libcartumat (CalculiX's dummy umat.f) is caught: no banner, ccx_compare exit $crc ($(head -1 "$d/compare.err"))"
     else
-        say "FAIL negative control: dummy-linked ccx not detected (banner lines $nb, ccx_compare exit $crc)"
-        nfail=$((nfail + 1))
+        fail "FAIL negative control: dummy-linked ccx not detected (banner lines $nb, ccx_compare exit $crc)"
     fi
 }
 
-# negative control 2: the Abaqus convention (Cauchy from DFGRD1 + Jaumann tangent) in an
-# ABAQUSNL material applies the rotation twice; the comparison must reject it
-wrong_convention() {
-    name=rotated_b5_c3d8_abq_in_nl
+# expect_reject CHECKER NAME WHAT: our ccx on deck NAME, which breaks a convention on purpose;
+# the checker (ccx_compare, ccx_darcy) must reject it with exit status 1
+expect_reject() {
+    chk=$1 name=$2 what=$3 cname=$(basename "$1")
     d=$RUN/$name
     run_ccx "$CCX" "$name"
-    line=$("$CMP" --deck "$d/$name.inp" --frd "$d/$name.frd" --label "$name" 2> "$d/compare.err"); crc=$?
-    if [ $crc = 1 ]; then
-        say "PASS negative control: wrong convention rejected -- ${line#FAIL }"
-        npass=$((npass + 1))
+    line=$("$chk" --deck "$d/$name.inp" --frd "$d/$name.frd" --label "$name" 2> "$d/$cname.err"); rc=$?
+    if [ $rc = 1 ]; then
+        pass "PASS negative control: $what rejected -- ${line#FAIL }"
     else
-        say "FAIL negative control: wrong convention not rejected (ccx_compare exit $crc: $line)"
-        nfail=$((nfail + 1))
+        fail "FAIL negative control: $what not rejected ($cname exit $rc: $line $(cat "$d/$cname.err"))"
     fi
 }
 
 # the block to copy in README.md is what the tension deck uses and what the PROPS check accepts
-# negative control 3: the Abaqus UMATHT convention (spatial k on CalculiX's reference gradient)
-# in the rotated Darcy deck (every node prescribed, so ccx's solve cannot hide it) must be
-# rejected by ccx_darcy
-darcy_wrong_convention() {
-    name=darcy_fibre_b5_rotated_c3d8_abq
-    d=$RUN/$name
-    run_ccx "$CCX" "$name"
-    line=$("$DARCY" --deck "$d/$name.inp" --frd "$d/$name.frd" --label "$name" 2> "$d/darcy.err"); drc=$?
-    if [ $drc = 1 ]; then
-        say "PASS negative control: Abaqus UMATHT convention rejected -- ${line#FAIL }"
-        npass=$((npass + 1))
-    else
-        say "FAIL negative control: Abaqus UMATHT convention not rejected (ccx_darcy exit $drc: $line $(cat "$d/darcy.err"))"
-        nfail=$((nfail + 1))
-    fi
-}
-
 readme_block() {
     blk=$(sed -n '/^    \*USER MATERIAL, CONSTANTS=21/,/^    \*DEPVAR/p' "$USER_DIR/README.md" | sed 's/^    //')
     deck=$(sed -n '/^\*USER MATERIAL, CONSTANTS=21/,/^\*DEPVAR/p' "$DECKS/tension_b5_c3d8_tl.inp")
     props=$(printf '%s\n' "$blk" | grep -v '^\*' | tr -d ' ' | tr '\n' ',')
     if [ -n "$blk" ] && [ "$blk" = "$deck" ] && "$MP" --check-props "$props" > /dev/null 2>&1; then
-        say "PASS README.md PROPS block: same as decks/tension_b5_c3d8_tl.inp, accepted by matpoint --check-props"
-        npass=$((npass + 1))
+        pass "PASS README.md PROPS block: same as decks/tension_b5_c3d8_tl.inp, accepted by matpoint --check-props"
     else
-        say "FAIL README.md PROPS block differs from the deck or is rejected by matpoint --check-props"
-        nfail=$((nfail + 1))
+        fail "FAIL README.md PROPS block differs from the deck or is rejected by matpoint --check-props"
     fi
 }
 
@@ -295,8 +272,13 @@ plain_coupling terzaghi_c3d20r_plain
 # issue 6 part 2: drained thesis cylinder against the reference FE
 drained_thesis thesis_drained_sector_c3d20
 negative_control
-wrong_convention
-darcy_wrong_convention
+# negative control 2: the Abaqus convention (Cauchy from DFGRD1 + Jaumann tangent) in an
+# ABAQUSNL material applies the rotation twice; ccx_compare must reject it
+expect_reject "$CMP" rotated_b5_c3d8_abq_in_nl "wrong convention"
+# negative control 3: the Abaqus UMATHT convention (spatial k on CalculiX's reference gradient)
+# in the rotated Darcy deck (every node prescribed, so ccx's solve cannot hide it); ccx_darcy
+# must reject it
+expect_reject "$DARCY" darcy_fibre_b5_rotated_c3d8_abq "Abaqus UMATHT convention"
 readme_block
 say "verify-hosts: $npass passed, $nfail failed"
 [ $nfail = 0 ]
